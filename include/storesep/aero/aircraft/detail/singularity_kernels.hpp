@@ -1,0 +1,241 @@
+#pragma once
+/// @file
+/// Induced-velocity kernels of the aircraft flowfield's singularities, stored as structures of
+/// arrays and evaluated a block of `simd_block` elements at a time with fixed-size Eigen arrays
+/// (explicit SIMD for +, ×, ÷ and √; a plain loop would not vectorise √ under -fmath-errno).
+/// Arrays are padded to a multiple of the block with harmless elements of zero strength.
+///
+/// All coordinates are in the Göthert-stretched frame (x' = x/β, `compressibility.hpp`).
+///
+/// Horseshoe vortex (bound segment A→B, trailing legs from A and B to x' = −∞ parallel to −x),
+/// unit circulation, Biot–Savart law (Katz & Plotkin, "Low-Speed Aerodynamics", 2nd ed.,
+/// ch. 10, straight vortex segment), with r₁ = P − A, r₂ = P − B, r₀ = B − A:
+///   q_AB = (r₁×r₂) r₀·(r₁/|r₁| − r₂/|r₂|) / (4π |r₁×r₂|²),
+///   q_leg(Q) = (0, r_z, −r_y) (1 − r_x/|r|) / (4π (r_y² + r_z²))   (vorticity along −x, r = P − Q),
+///   q = q_AB + q_leg(B) − q_leg(A).
+/// Core model (finite velocity on and near every filament): each filament's 1/h² factor, h the
+/// distance from the filament's line, is replaced by the rational core h²/(h⁴ + r_c⁴), i.e.
+/// 1/|r₁×r₂|² → |r₁×r₂|²/(|r₁×r₂|⁴ + (r_c²|r₀|²)²) and 1/(r_y²+r_z²) → (r_y²+r_z²)/((r_y²+r_z²)² +
+/// r_c⁴). The swirl profile becomes v(h) = Γ h³/(2π(h⁴ + r_c⁴)) for a long filament: zero on the
+/// filament, a peak Γ 3^{3/4}/(8π r_c) at h = 3^{1/4} r_c, and the singular law outside the core
+/// with the relative error (r_c/h)⁴ — the far-field behaviour of the Vatistas n = 2 core
+/// (Vatistas, Kozel & Mih, Exp. Fluids 11, 1991), without its square root.
+///
+/// Line source of length L from A along unit e, strength density m per unit length (volume
+/// flux per length); with ξ₁ = r₁·e, ξ₂ = ξ₁ − L, ρ² = |r₁|² − ξ₁² + δ² (δ a core radius) and
+/// R_k = √(ξ_k² + ρ²) (the integral of point sources along the segment):
+///   q = m/(4π) [ (1/R₂ − 1/R₁) e + (ξ₁/R₁ − ξ₂/R₂)/ρ² (r₁ − ξ₁ e) ].
+///
+/// Line doublet of length L along e, doublet density μ (a vector ⊥ e) per unit length,
+/// potential φ = (1/4π)∫ μ·R/|R|³ dξ′ (so that far from its ends φ = μ·ρ/(2πρ²), the 2-D
+/// doublet); with s running from ξ₂ to ξ₁ and ρ_v = r₁ − ξ₁ e:
+///   q = (1/4π) [ μ J₃ − 3 (μ·ρ_v)(ρ_v J₅ + e K₅) ],
+///   J₃ = (ξ₁/R₁ − ξ₂/R₂)/ρ²,   J₅ = [s(2s² + 3ρ²)/(3ρ⁴R³)]_{ξ₂}^{ξ₁},   K₅ = (1/R₂³ − 1/R₁³)/3.
+
+#include <Eigen/Core>
+#include <numbers>
+
+namespace storesep::aero::aircraft::detail {
+
+inline constexpr Eigen::Index simd_block = 8;
+using block_array = Eigen::Array<double, simd_block, 1>;
+using block_map = Eigen::Map<const block_array>;
+
+inline Eigen::Index padded_size(Eigen::Index n) {
+  return (n + simd_block - 1) / simd_block * simd_block;
+}
+
+inline constexpr double inv_4pi = 0.25 / std::numbers::pi;
+/// Added to squared distances before a square root so that 0/0 cannot occur at an end point [m²].
+inline constexpr double tiny_length2 = 1e-24;
+
+/// Horseshoe vortices (unit circulation kernels; strengths are held by the caller).
+struct horseshoe_elements {
+  Eigen::ArrayXd ax, ay, az, bx, by, bz, leg_core4, bound_core4;
+  Eigen::Index count = 0;
+
+  void resize(Eigen::Index n) {
+    count = n;
+    const Eigen::Index m = padded_size(n);
+    for (Eigen::ArrayXd* a : {&ax, &ay, &az, &bx, &by, &bz}) a->setZero(m);
+    leg_core4.setOnes(m);
+    bound_core4.setOnes(m);
+  }
+  Eigen::Index padded() const { return ax.size(); }
+  /// Element k: bound vortex from a to b (stretched frame), core radius r_c [m].
+  void set(Eigen::Index k, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double core_radius) {
+    ax[k] = a.x(), ay[k] = a.y(), az[k] = a.z();
+    bx[k] = b.x(), by[k] = b.y(), bz[k] = b.z();
+    const double rc2 = core_radius * core_radius;
+    leg_core4[k] = rc2 * rc2;
+    const double l2 = (b - a).squaredNorm();
+    bound_core4[k] = (rc2 * l2) * (rc2 * l2);
+  }
+
+  /// Velocities of unit-circulation elements k..k+block−1 at point p.
+  void block(Eigen::Index k, double px, double py, double pz, block_array& qx, block_array& qy,
+             block_array& qz) const {
+    const block_array r1x = px - block_map(ax.data() + k), r1y = py - block_map(ay.data() + k),
+                      r1z = pz - block_map(az.data() + k);
+    const block_array r2x = px - block_map(bx.data() + k), r2y = py - block_map(by.data() + k),
+                      r2z = pz - block_map(bz.data() + k);
+    const block_array h1 = r1y.square() + r1z.square(), h2 = r2y.square() + r2z.square();
+    const block_array inv1 = (h1 + r1x.square() + tiny_length2).rsqrt();
+    const block_array inv2 = (h2 + r2x.square() + tiny_length2).rsqrt();
+    // bound segment: r0 = r1 - r2 = B - A
+    const block_array cx = r1y * r2z - r1z * r2y, cy = r1z * r2x - r1x * r2z,
+                      cz = r1x * r2y - r1y * r2x;
+    const block_array c2 = cx.square() + cy.square() + cz.square();
+    const block_array r0x = r1x - r2x, r0y = r1y - r2y, r0z = r1z - r2z;
+    const block_array along = r0x * (r1x * inv1 - r2x * inv2) + r0y * (r1y * inv1 - r2y * inv2) +
+                              r0z * (r1z * inv1 - r2z * inv2);
+    const block_array kb = inv_4pi * along * c2 / (c2.square() + block_map(bound_core4.data() + k));
+    // trailing legs (vorticity along -x from B, along +x into A)
+    const block_array core4 = block_map(leg_core4.data() + k);
+    const block_array ka = inv_4pi * (1.0 - r1x * inv1) * h1 / (h1.square() + core4);
+    const block_array kB = inv_4pi * (1.0 - r2x * inv2) * h2 / (h2.square() + core4);
+    qx = kb * cx;
+    qy = kb * cy + kB * r2z - ka * r1z;
+    qz = kb * cz - kB * r2y + ka * r1y;
+  }
+};
+
+/// Straight line sources of constant strength density (unit-strength kernels).
+struct line_source_elements {
+  Eigen::ArrayXd ax, ay, az, ex, ey, ez, length, core2;
+  Eigen::Index count = 0;
+
+  void resize(Eigen::Index n) {
+    count = n;
+    const Eigen::Index m = padded_size(n);
+    for (Eigen::ArrayXd* a : {&ax, &ay, &az, &ey, &ez}) a->setZero(m);
+    ex.setOnes(m);
+    length.setOnes(m);
+    core2.setOnes(m);
+  }
+  Eigen::Index padded() const { return ax.size(); }
+  /// Element k from a to b (stretched frame), core radius δ [m].
+  void set(Eigen::Index k, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double core_radius) {
+    const Eigen::Vector3d d = b - a;
+    const double L = d.norm();
+    ax[k] = a.x(), ay[k] = a.y(), az[k] = a.z();
+    ex[k] = d.x() / L, ey[k] = d.y() / L, ez[k] = d.z() / L;
+    length[k] = L;
+    core2[k] = core_radius * core_radius;
+  }
+
+  void block(Eigen::Index k, double px, double py, double pz, block_array& qx, block_array& qy,
+             block_array& qz) const {
+    const block_array r1x = px - block_map(ax.data() + k), r1y = py - block_map(ay.data() + k),
+                      r1z = pz - block_map(az.data() + k);
+    const block_array exk = block_map(ex.data() + k), eyk = block_map(ey.data() + k),
+                      ezk = block_map(ez.data() + k);
+    const block_array xi1 = r1x * exk + r1y * eyk + r1z * ezk;
+    const block_array xi2 = xi1 - block_map(length.data() + k);
+    const block_array rvx = r1x - xi1 * exk, rvy = r1y - xi1 * eyk, rvz = r1z - xi1 * ezk;
+    const block_array rho2 = rvx.square() + rvy.square() + rvz.square() + block_map(core2.data() + k);
+    const block_array R1 = (xi1.square() + rho2).sqrt(), R2 = (xi2.square() + rho2).sqrt();
+    const block_array t = 1.0 / (R1 * R2 * rho2);  // one reciprocal for 1/R1, 1/R2, 1/rho2
+    const block_array inv1 = t * R2 * rho2, inv2 = t * R1 * rho2, inv_rho2 = t * R1 * R2;
+    const block_array axial = inv_4pi * (inv2 - inv1);
+    const block_array radial = inv_4pi * (xi1 * inv1 - xi2 * inv2) * inv_rho2;
+    qx = axial * exk + radial * rvx;
+    qy = axial * eyk + radial * rvy;
+    qz = axial * ezk + radial * rvz;
+  }
+};
+
+/// Straight line doublets with a doublet-density vector μ ⊥ e per element (held here, since a
+/// doublet's strength has two components).
+struct line_doublet_elements {
+  Eigen::ArrayXd ax, ay, az, ex, ey, ez, length, core2, mux, muy, muz;
+  Eigen::Index count = 0;
+
+  void resize(Eigen::Index n) {
+    count = n;
+    const Eigen::Index m = padded_size(n);
+    for (Eigen::ArrayXd* a : {&ax, &ay, &az, &ey, &ez, &mux, &muy, &muz}) a->setZero(m);
+    ex.setOnes(m);
+    length.setOnes(m);
+    core2.setOnes(m);
+  }
+  Eigen::Index padded() const { return ax.size(); }
+  void set(Eigen::Index k, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double core_radius) {
+    const Eigen::Vector3d d = b - a;
+    const double L = d.norm();
+    ax[k] = a.x(), ay[k] = a.y(), az[k] = a.z();
+    ex[k] = d.x() / L, ey[k] = d.y() / L, ez[k] = d.z() / L;
+    length[k] = L;
+    core2[k] = core_radius * core_radius;
+  }
+
+  /// Velocities of elements k..k+block−1 with their own strengths μ at point p.
+  void block(Eigen::Index k, double px, double py, double pz, block_array& qx, block_array& qy,
+             block_array& qz) const {
+    const block_array r1x = px - block_map(ax.data() + k), r1y = py - block_map(ay.data() + k),
+                      r1z = pz - block_map(az.data() + k);
+    const block_array exk = block_map(ex.data() + k), eyk = block_map(ey.data() + k),
+                      ezk = block_map(ez.data() + k);
+    const block_array xi1 = r1x * exk + r1y * eyk + r1z * ezk;
+    const block_array xi2 = xi1 - block_map(length.data() + k);
+    const block_array rvx = r1x - xi1 * exk, rvy = r1y - xi1 * eyk, rvz = r1z - xi1 * ezk;
+    const block_array rho2 = rvx.square() + rvy.square() + rvz.square() + block_map(core2.data() + k);
+    const block_array inv1 = (xi1.square() + rho2).rsqrt(), inv2 = (xi2.square() + rho2).rsqrt();
+    const block_array inv1_3 = inv1 * inv1 * inv1, inv2_3 = inv2 * inv2 * inv2;
+    const block_array inv_rho2 = 1.0 / rho2;
+    const block_array j3 = (xi1 * inv1 - xi2 * inv2) * inv_rho2;
+    const block_array j5 = (xi1 * (2.0 * xi1.square() + 3.0 * rho2) * inv1_3 -
+                            xi2 * (2.0 * xi2.square() + 3.0 * rho2) * inv2_3) *
+                           (inv_rho2 * inv_rho2 / 3.0);
+    const block_array k5 = (inv2_3 - inv1_3) / 3.0;
+    const block_array mx = block_map(mux.data() + k), my = block_map(muy.data() + k),
+                      mz = block_map(muz.data() + k);
+    const block_array mdot = 3.0 * (mx * rvx + my * rvy + mz * rvz);
+    qx = inv_4pi * (mx * j3 - mdot * (rvx * j5 + exk * k5));
+    qy = inv_4pi * (my * j3 - mdot * (rvy * j5 + eyk * k5));
+    qz = inv_4pi * (mz * j3 - mdot * (rvz * j5 + ezk * k5));
+  }
+};
+
+/// Σ_k g_k q_k(p) for elements with unit kernels and strengths g (padded to the block).
+template <class Elements>
+Eigen::Vector3d induced_velocity(const Elements& e, const Eigen::ArrayXd& strength,
+                                 const Eigen::Vector3d& p) {
+  block_array su = block_array::Zero(), sv = block_array::Zero(), sw = block_array::Zero();
+  block_array qx, qy, qz;
+  for (Eigen::Index k = 0; k < e.padded(); k += simd_block) {
+    e.block(k, p.x(), p.y(), p.z(), qx, qy, qz);
+    const block_array g = block_map(strength.data() + k);
+    su += g * qx;
+    sv += g * qy;
+    sw += g * qz;
+  }
+  return {su.sum(), sv.sum(), sw.sum()};
+}
+
+/// Σ_k q_k(p) for line doublets (strengths inside the elements).
+inline Eigen::Vector3d induced_velocity(const line_doublet_elements& e, const Eigen::Vector3d& p) {
+  block_array su = block_array::Zero(), sv = block_array::Zero(), sw = block_array::Zero();
+  block_array qx, qy, qz;
+  for (Eigen::Index k = 0; k < e.padded(); k += simd_block) {
+    e.block(k, p.x(), p.y(), p.z(), qx, qy, qz);
+    su += qx;
+    sv += qy;
+    sw += qz;
+  }
+  return {su.sum(), sv.sum(), sw.sum()};
+}
+
+/// out[k] = w · q_k(p) for every (unit-strength) element: one row of an influence matrix, with
+/// w the (compressibility-scaled) normal of the control point. `out` holds `e.padded()` values.
+template <class Elements>
+void normal_wash_row(const Elements& e, const Eigen::Vector3d& p, const Eigen::Vector3d& w,
+                     double* out) {
+  block_array qx, qy, qz;
+  for (Eigen::Index k = 0; k < e.padded(); k += simd_block) {
+    e.block(k, p.x(), p.y(), p.z(), qx, qy, qz);
+    Eigen::Map<block_array>(out + k) = w.x() * qx + w.y() * qy + w.z() * qz;
+  }
+}
+
+}  // namespace storesep::aero::aircraft::detail
