@@ -13,16 +13,24 @@ using aero::aircraft::aircraft_flowfield;
 using aero::aircraft::flowfield_grid;
 
 namespace {
-double max_error(const flowfield_grid<aircraft_flowfield>& g, const aircraft_flowfield& f) {
+/// 1500 random points in the box and the direct field there (evaluated once for both grids).
+struct samples {
+  Eigen::Matrix3Xd points, direct;
+};
+samples sample_box(const aero::aircraft::grid_box& b, const aircraft_flowfield& f) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  const auto& b = g.box();
-  double worst = 0.0;
-  for (int i = 0; i < 1500; ++i) {
-    const Eigen::Vector3d p = b.lower_A + (b.upper_A - b.lower_A).cwiseProduct(Eigen::Vector3d(U(rng), U(rng), U(rng)));
-    worst = std::max(worst, (g.perturbation_velocity(p) - f.perturbation_velocity(p)).cwiseAbs().maxCoeff());
-  }
-  return worst;
+  samples s;
+  s.points.resize(3, 1500);
+  for (Eigen::Index i = 0; i < s.points.cols(); ++i)
+    s.points.col(i) = b.lower_A + (b.upper_A - b.lower_A).cwiseProduct(Eigen::Vector3d(U(rng), U(rng), U(rng)));
+  f.perturbation_velocities(s.points, s.direct);
+  return s;
+}
+double max_error(const flowfield_grid<aircraft_flowfield>& g, const samples& s) {
+  Eigen::Matrix3Xd interpolated;
+  g.perturbation_velocities(s.points, interpolated);
+  return (interpolated - s.direct).cwiseAbs().maxCoeff();
 }
 }  // namespace
 
@@ -30,15 +38,23 @@ TEST_CASE("The grid's interpolation error is below its trilinear bound estimate 
           "[aero_aircraft][grid]") {
   // WL/AD wing and pylon at M 0.5, α 4°; box below the pylon for a 1.5 m drop. The estimate
   // (1/8) Σ max|Δ²_k f| samples f_kk at the nodes only, so it is an estimate, not a strict
-  // bound; on these grids it exceeds the measured error by 1.3–2.2×. Halving the spacing must
+  // bound; on these grids it exceeds the measured error by 5–8×. Halving the spacing must
   // cut the error by more than 2.5 (4 for a smooth field; the pylon's near field, 0.15 m above
   // the box, is not yet in the asymptotic range at h = 0.2 m).
   const aero::aircraft::wlad_dimensions d;
-  const aircraft_model m(aero::aircraft::wlad_wing_pylon(), 0.5);
+  // A coarser lattice than the default (wing 6 × 12 per side, pylon 4 × 3) keeps the 10⁴ direct
+  // evaluations of the grid nodes cheap under ASan; the field has the same singular structure.
+  aero::aircraft::wlad_options o;
+  o.wing_chordwise_panels = 6;
+  o.wing_spanwise_panels = 12;
+  o.pylon_chordwise_panels = 4;
+  o.pylon_spanwise_panels = 3;
+  const aircraft_model m(aero::aircraft::wlad_wing_pylon(o), 0.5);
   const aircraft_flowfield f = m.flowfield(170.0, 4.0 * units::degree);
   const auto box = aero::aircraft::store_path_box(d.store_cg_at_carriage_A(), d.store_length, 1.5, 0.3);
   const flowfield_grid<aircraft_flowfield> coarse(f, box, 0.2), fine(f, box, 0.1);
-  const double e_coarse = max_error(coarse, f), e_fine = max_error(fine, f);
+  const samples s = sample_box(box, f);
+  const double e_coarse = max_error(coarse, s), e_fine = max_error(fine, s);
   INFO("max error h = 0.2: " << e_coarse << " m/s (estimate " << coarse.interpolation_error_estimate()
                              << "), h = 0.1: " << e_fine << " m/s (estimate " << fine.interpolation_error_estimate() << ")");
   CHECK(e_coarse <= coarse.interpolation_error_estimate());

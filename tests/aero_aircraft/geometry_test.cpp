@@ -128,6 +128,22 @@ TEST_CASE("Bad lifting-surface and body inputs throw invalid_input naming the fi
     CHECK(check_surface(w) == "aircraft.surfaces[0].sections[2].leading_edge_A");
   }
   {
+    // a self-intersecting surface curling back over itself: each strip turns by only 80° from
+    // the previous one (the fold-back check passes), but the third strip runs back across the
+    // first: (y, z) leading edges (0, 0), (1, 0), (1.17, −0.98), (0.23, −1.33)
+    lifting_surface w = simple_wing();
+    w.mirrored = false;
+    const double t1 = 80.0 * units::degree, t2 = 160.0 * units::degree;
+    w.sections[1].leading_edge_A = Eigen::Vector3d(0.0, 1.0, 0.0);
+    w.sections.push_back(w.sections[1]);
+    w.sections[2].leading_edge_A += Eigen::Vector3d(0.0, std::cos(t1), -std::sin(t1));
+    w.sections.push_back(w.sections[2]);
+    w.sections[3].leading_edge_A += Eigen::Vector3d(0.0, std::cos(t2), -std::sin(t2));
+    CHECK(check_surface(w) == "aircraft.surfaces[0].sections[3].leading_edge_A");
+    w.sections.pop_back();  // two 80° turns are not a crossing
+    CHECK(check_surface(w).empty());
+  }
+  {
     lifting_surface w = simple_wing();
     w.sections[1].incidence = 1.0;
     CHECK(check_surface(w) == "aircraft.surfaces[0].sections[1].incidence");

@@ -29,7 +29,10 @@ lifting_surface elliptic_section_wing(double tau) {
   lifting_surface w = lifting_surface::trapezoidal_wing("wing", Eigen::Vector3d::Zero(), 1.0, 1.0, 10.0, 0.0, 0.0, s, true);
   w.chordwise_panels = 32;
   w.chordwise_spacing = panel_spacing::cosine;
-  w.spanwise_panels = 16;
+  // The source lines of a rectangular wing of constant section have the same strength along
+  // the span, and collinear line sources add exactly: the spanwise count does not change the
+  // sheet (nor Γ = 0). 4 per side keeps the lattice set-up cheap (CI runs this under ASan).
+  w.spanwise_panels = 4;
   return w;
 }
 }  // namespace

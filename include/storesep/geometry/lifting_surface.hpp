@@ -241,7 +241,8 @@ struct lifting_surface {
   /// Throws `invalid_input` naming the first offending field under `path` (e.g.
   /// "surfaces[1].sections[2].chord"). Checks finiteness, positive chords, incidences below
   /// 30°, thin airfoils, distinct span stations (no zero-span panel), sections that do not fold
-  /// back or cross (the span direction may turn by less than 90° from strip to strip), mirrored
+  /// back or cross (the span direction may turn by less than 90° from strip to strip, and every
+  /// section lies further along the root strip's span direction than the one before), mirrored
   /// surfaces entirely on one side of y = 0, and sane panel counts.
   void validate(const std::string& path) const {
     require(!name.empty(), path + ".name", "\"\"", "a non-empty surface name");
@@ -263,10 +264,24 @@ struct lifting_surface {
       require(strip_span(j - 1) > 1e-6 * max_chord, f, strip_span(j - 1),
               "a span station distinct from the previous section's (a zero-span panel otherwise)",
               "sections must advance along the span; the chord direction is x");
-      if (j >= 2)
+      if (j >= 2) {
         require(strip_direction(j - 2).dot(strip_direction(j - 1)) > 0.0, f,
                 "a span direction reversing by >= 90 deg",
                 "sections that do not fold back or cross each other");
+        // A surface that curls round by more than 90° in all (each strip turning less) can
+        // come back across itself: the leading edges' projection on the root strip's span
+        // direction must increase monotonically, which keeps the y–z trace of the leading
+        // edge (and with it the ruled surface, whose chords run along x) free of crossings.
+        const Eigen::Vector3d d0 = strip_direction(0);
+        const auto along = [&](std::size_t i) {
+          Eigen::Vector3d r = sections[i].leading_edge_A - sections[0].leading_edge_A;
+          r.x() = 0.0;
+          return r.dot(d0);
+        };
+        require(along(j) > along(j - 1) + 1e-6 * max_chord, f,
+                "a section that does not advance along the root strip's span direction",
+                "sections that do not curl back across each other (a self-intersecting surface)");
+      }
     }
     if (mirrored) {
       double ymin = 1e300, ymax = -1e300;
