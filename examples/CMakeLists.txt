@@ -32,3 +32,6 @@ endfunction()
 storesep_case_program(storesep_run      run_case.cpp)          # runs one case file
 storesep_case_program(storesep_compare  compare_policies.cpp)  # every integrator x controller
 storesep_case_program(storesep_dt_study dt_study.cpp)          # reports 000 and 003 dt study
+storesep_case_program(storesep_compare_aero compare_aero_models.cpp)  # aero models on one release
+target_compile_definitions(storesep_compare_aero PRIVATE
+  STORESEP_CASES_DIR="${PROJECT_SOURCE_DIR}/examples/cases")

@@ -1,17 +1,38 @@
 #!/usr/bin/env bash
-# The flagship run: the WL/AD generic store released by its two ejector pistons (report 003
-# Table 1 / D.5). Installs what is missing, configures and builds the example programs in
-# build/ (or $STORESEP_BUILD_DIR), runs the case into out/generic_store_release/ and plots it.
-# Works from a fresh clone. NOTE: until the engineering aero model is available the case has
-# aero model "none" (ejector and gravity loads only); the program says so in its output.
+# The flagship runs: the WL/AD generic store released by its two ejector pistons (report 003
+# Table 1 / D.5) from the WL/AD wing and pylon, with report 002's engineering aero (slender-body
+# store loads in the vortex-lattice flowfield, through a precomputed grid):
+#   out/generic_store_release/       M 0.95 (report 003's condition; above the configuration's
+#                                    estimated critical Mach: the run warns that its results are
+#                                    outside the method's validity, and the plots say so)
+#   out/generic_store_release_m06/   the subsonic companion, M 0.6 at the same altitude
+#   out/generic_store_release/release_overlay.png   both releases together (x, y, z, phi, theta, psi)
+#   out/generic_store_release/aero_models/          the aero-model comparison at M 0.95 (none,
+#                                    freestream slender body, lattice grid, lattice direct)
+# Installs what is missing, configures and builds the example programs in build/ (or
+# $STORESEP_BUILD_DIR); works from a fresh clone. The store and wing/pylon dimensions are
+# open-literature approximations (see the case files' notes).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh"
 build="${STORESEP_BUILD_DIR:-$here/build}"
 jobs="${STORESEP_JOBS:-$(nproc)}"
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSTORESEP_BUILD_EXAMPLES=ON
-cmake --build "$build" --target storesep_run -j "$jobs"
-out="$here/out/generic_store_release"
+cmake --build "$build" --target storesep_run storesep_compare_aero -j "$jobs"
 cd "$here"
+out="$here/out/generic_store_release"
+out06="$here/out/generic_store_release_m06"
 "$build/examples/storesep_run" examples/cases/generic_store_release.json --out "$out"
 "$here/scripts/plot.sh" "$out"
+"$build/examples/storesep_run" examples/cases/generic_store_release_m06.json --out "$out06"
+"$here/scripts/plot.sh" "$out06"
+
+# Both releases in one figure (the CSVs are in the same units: ft-slug-lbf).
+len="$(sed -n 's/^# column_units: //p' "$out/trajectory.csv" | head -n 1 | cut -d, -f2)"
+gnuplot -e "files='$out/trajectory.csv $out06/trajectory.csv'; labels='M0.95(outside-validity) M0.6'; \
+out='$out/release_overlay.png'; len='$len'; title='generic store release from the WL/AD pylon: M 0.95 and M 0.6'" \
+  "$here/examples/plots/overlay.gp"
+echo "flagship.sh: wrote $out/release_overlay.png"
+
+# The aero models on the same release (a few seconds, the direct lattice evaluation included).
+"$build/examples/storesep_compare_aero" examples/cases/generic_store_release.json --out "$out/aero_models"

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Plots a storesep_run output directory with gnuplot (pngcairo): trajectory.png (x, y, z,
 # phi, theta, psi against t), velocities.png (u, v, w, p, q, r) and loads.png (coefficients,
-# forces and moments), with the located events (piston cut-offs) as dashed lines.
+# forces and moments), with the located events (piston cut-offs) as dashed lines. Titles say
+# when the run had no aerodynamic loads, failed, or ran outside the aero model's validity
+# (summary.json "warnings").
 # Usage: scripts/plot.sh <output directory>
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,6 +25,11 @@ if [ -f "$dir/summary.json" ]; then
   aero="$(sed -n 's/^  "aero_model": "\(.*\)",$/\1/p' "$dir/summary.json")"
   title="$title ($status; aero model: $aero)"
   [ "$aero" = "none" ] && title="$title - NO AERODYNAMIC LOADS"
+  # A validity warning (flight Mach above the configuration's estimated critical Mach) marks the title.
+  if grep -q '^  "warnings": \[$' "$dir/summary.json"; then
+    mcrit="$(sed -n 's/^  "critical_mach_estimate": \(.*\),$/\1/p' "$dir/summary.json" | awk '{printf "%.3f", $1}')"
+    title="$title - OUTSIDE THE VALIDITY OF THE METHOD (M above the estimated critical Mach${mcrit:+ $mcrit})"
+  fi
   grep -q '"partial_output": true' "$dir/summary.json" && title="$title - PARTIAL: THE RUN FAILED"
 fi
 vars="dir='$dir'; len='$len'; vel='$vel'; force='$force'; moment='$moment'; ev='$events'; title='$title'"

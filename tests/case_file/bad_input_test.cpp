@@ -136,10 +136,10 @@ TEST_CASE("An unknown policy name is refused with the known names", "[case_file]
   CHECK(error_of(c).field() == "ejector.model");
 
   c = test::valid_case();
-  c["aero"] = {{"model", "slender_body"}};
+  c["aero"] = {{"model", "panel_method"}};
   e = error_of(c);
   CHECK(e.field() == "aero.model");
-  CHECK_THAT(e.what(), Contains("not available in case files yet"));
+  CHECK_THAT(e.what(), Contains("\"slender_body\""));
 }
 
 TEST_CASE("An integrator and a controller that cannot go together are refused, naming both "

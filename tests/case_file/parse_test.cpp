@@ -38,7 +38,13 @@ TEST_CASE("The flagship case reads report 003 Table 1 and D.5 as report 001 Tabl
   CHECK_THAT(c.setup.flight.airspeed, WithinRel(961.3 * units::foot, 1e-14));
   CHECK_THAT(c.setup.flight.mach(), WithinRel(0.95, 1e-14));
   CHECK_THAT(c.setup.flight.gravity, WithinRel(units::standard_gravity, 1e-5));
-  CHECK(c.spec.aero.model == aero_kind::none);
+  // Report 002's engineering aero: slender body in the WL/AD wing/pylon flowfield (grid).
+  CHECK(c.spec.aero.model == aero_kind::slender_body);
+  CHECK(c.spec.aero.slender_body.flowfield.model == flowfield_kind::grid);
+  REQUIRE(c.spec.store.geometry);
+  CHECK_THAT(c.spec.store.geometry->fins[0].root_chord, WithinAbs(0.38, 1e-12));
+  REQUIRE(c.spec.aircraft);
+  CHECK(c.spec.aircraft->surfaces.size() == 2);
   CHECK(c.spec.output.units == unit_system::ft_slug_lbf);
   // The pistons' points relative to the CG: report 003 D.5 XE1B = -0.59 ft, XE2B = 1.08 ft in CFD
   // body axes (x rearward), i.e. +0.59 ft and -1.08 ft in body axes; 0.8333 ft above the axis.

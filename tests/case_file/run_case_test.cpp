@@ -82,14 +82,14 @@ TEST_CASE("A bad case is reported with its key path and nothing is written", "[c
 }
 
 TEST_CASE("The flagship run writes its files with machine-readable headers, the piston cut-offs as "
-          "events and the plain statement that it has no aerodynamic loads (report 003 Table 1)",
+          "events and the warning that M 0.95 is outside the aero model's validity (report 003 Table 1)",
           "[case_file][runner]") {
   test::temp_dir dir;
   const std::filesystem::path out = dir.path() / "flagship";
   const run_outcome r = run(std::filesystem::path(STORESEP_TEST_DATA_DIR) / "generic_store_release.json", out);
   INFO(r.out << r.err);
   REQUIRE(r.code == output::ok);
-  CHECK_THAT(r.out, Contains("NO aerodynamic loads"));
+  CHECK_THAT(r.err, Contains("WARNING: M 0.95 exceeds the configuration's estimated critical Mach"));
   for (const char* f : {"trajectory.csv", "loads.csv", "summary.json", "case_resolved.json"})
     CHECK(std::filesystem::exists(out / f));
 
@@ -104,8 +104,10 @@ TEST_CASE("The flagship run writes its files with machine-readable headers, the 
   json s;
   std::ifstream(out / "summary.json") >> s;
   CHECK(s["status"] == "reached_end_time");
-  CHECK(s["aero_model"] == "none");
-  CHECK_THAT(s["notice"].get<std::string>(), Contains("NO aerodynamic loads"));
+  CHECK(s["aero_model"] == "slender_body");
+  CHECK_FALSE(s.contains("notice"));
+  REQUIRE(s["warnings"].size() == 1);
+  CHECK_THAT(s["warnings"][0].get<std::string>(), Contains("outside its validity"));
   CHECK(s["partial_output"] == false);
   REQUIRE(s["events"].size() == 2);
   // Report 003 appendix C: the aft piston (9600 lbf) cuts off before the forward one (2400 lbf).
@@ -122,9 +124,19 @@ TEST_CASE("The flagship run writes its files with machine-readable headers, the 
   CHECK(row[0] == Approx(s["t_final"].get<double>()).epsilon(1e-12));
   CHECK(row[3] == Approx(s["final_state"]["z"].get<double>()).epsilon(1e-9));  // 10 digits in the CSV
   CHECK(row[5] == Approx(s["final_state"]["theta"].get<double>()).epsilon(1e-9));
-  // The store falls (z down > 0) and pitches nose up (the aft piston's moment dominates).
+  // The store falls (z down > 0); the aft piston's moment pitches it nose up first, then the
+  // nose-down aerodynamic moment at carriage (report 003: "nose-down pitching moment")
+  // reverses the motion: theta peaks and ends below its peak.
   CHECK(row[3] > 0);
-  CHECK(row[5] > 0);
+  double theta_max = 0;
+  for (std::size_t i = header - traj.begin() + 1; i < traj.size(); ++i) {
+    std::istringstream in(traj[i]);
+    std::string cell;
+    for (int k = 0; k <= 5; ++k) std::getline(in, cell, ',');
+    theta_max = std::max(theta_max, std::stod(cell));
+  }
+  CHECK(theta_max > 1.0);
+  CHECK(row[5] < theta_max - 1.0);
 
   // The resolved case reads back as the same setup.
   CHECK(case_file::parse_case_file(out / "case_resolved.json") ==

@@ -11,6 +11,8 @@
 /// controller settings) is done when it returns, before anything is run or written.
 
 #include <filesystem>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -33,6 +35,7 @@
 #include "storesep/ejectors/piston_ejector.hpp"
 #include "storesep/ejectors/prescribed_motion.hpp"
 #include "storesep/environment/flight_condition.hpp"
+#include "storesep/io/case_file/build_slender_body.hpp"
 #include "storesep/io/case_file/case_spec.hpp"
 #include "storesep/io/case_file/parse.hpp"
 #include "storesep/io/erased_policy.hpp"
@@ -57,6 +60,11 @@ struct case_setup {
   run_options options;
   integrator_spec integrator;
   controller_spec step_controller;
+  /// Warnings about the model's validity (the critical-Mach check), for stderr and the summary.
+  std::vector<std::string> warnings{};
+  /// How the aero model was built (slender body: its flowfield), empty for the others.
+  std::string aero_description{};
+  std::optional<double> critical_mach{};  ///< the configuration's estimate, aircraft flowfields
 };
 
 namespace detail {
@@ -177,6 +185,8 @@ inline any_aero_model<double> build_aero(const aero_spec& a, const store_spec& s
   };
   switch (a.model) {
     case aero_kind::none: return aero::no_aero<double>{};
+    case aero_kind::slender_body:
+      throw std::logic_error("build_aero: the slender_body model is built by build_slender_body (it needs the whole case)");
     case aero_kind::constant: {
       const aero_coefficients<double> c{a.constant[0], a.constant[1], a.constant[2],
                                         a.constant[3], a.constant[4], a.constant[5]};
@@ -314,15 +324,28 @@ inline void validate_controller(const controller_spec& s) {
 /// @throws invalid_input naming the key path of the offending field.
 inline case_setup build_case(const case_spec& c) {
   validate_controller(c.step_controller);
-  return case_setup{build_store(c.store),
-                    build_flight(c.flight),
-                    build_carriage(c.carriage, c.flight),
-                    build_aero(c.aero, c.store),
-                    build_ejector(c.ejector),
-                    build_constraint(c.constraint),
-                    build_options(c.termination),
-                    c.integrator,
-                    c.step_controller};
+  case_setup s{build_store(c.store),
+               build_flight(c.flight),
+               build_carriage(c.carriage, c.flight),
+               {},
+               build_ejector(c.ejector),
+               build_constraint(c.constraint),
+               build_options(c.termination),
+               c.integrator,
+               c.step_controller};
+  if (c.store.geometry) (void)make_store_geometry(c.store);  // fins on the body, radius
+  if (c.aircraft) (void)make_aircraft(*c.aircraft);          // the whole configuration
+  check_carriage_clearance(c);
+  if (c.aero.model == aero_kind::slender_body) {
+    slender_body_build b = build_slender_body(c, s.flight);
+    s.aero = std::move(b.aero);
+    s.warnings = std::move(b.warnings);
+    s.aero_description = std::move(b.description);
+    s.critical_mach = b.critical_mach;
+  } else {
+    s.aero = build_aero(c.aero, c.store);
+  }
+  return s;
 }
 
 /// A case read, checked and built.

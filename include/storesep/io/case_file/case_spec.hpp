@@ -23,6 +23,39 @@ inline constexpr double unlimited = std::numeric_limits<double>::infinity();
 
 using triple = std::array<double, 3>;
 
+/// One segment of a body-of-revolution profile (`geometry/body_of_revolution.hpp`), laid end to
+/// end from the nose tip. `radius` is the radius at the segment's end (noses: their base radius;
+/// unused for a cylinder, which keeps the current radius).
+enum class profile_shape { tangent_ogive_nose, conical_nose, cylinder, frustum, tangent_ogive_boattail };
+struct profile_segment_spec {
+  profile_shape shape = profile_shape::cylinder;
+  double length = 0;  ///< [m]
+  double radius = 0;  ///< end radius [m]
+  bool operator==(const profile_segment_spec&) const = default;
+};
+
+/// Roll orientation of a fin set: "+" (fins at 0, 90, ... deg from body z) or "x" (45 deg off).
+enum class fin_orientation { plus, cross };
+
+/// A set of identical trapezoidal fins (`geometry/fin_set.hpp`).
+struct fin_set_spec {
+  int count = 4;
+  fin_orientation orientation = fin_orientation::cross;
+  double root_chord = 0, tip_chord = 0;  ///< [m]
+  double semispan = 0;                   ///< exposed span of one panel, body surface to tip [m]
+  double leading_edge_sweep = 0;         ///< [rad]
+  double root_leading_edge_station = 0;  ///< aft of the nose tip [m]
+  bool operator==(const fin_set_spec&) const = default;
+};
+
+/// The store's external shape (`geometry/store_geometry.hpp`); the reference area and length
+/// are `store.reference`.
+struct store_geometry_spec {
+  std::vector<profile_segment_spec> body;
+  std::vector<fin_set_spec> fins;
+  bool operator==(const store_geometry_spec&) const = default;
+};
+
 /// Mass properties and reference geometry (report 003 Table 1 / D.5).
 struct store_spec {
   double mass = 0;          ///< [kg] (a case may give the weight; mass = weight / 9.80665 m/s²)
@@ -34,6 +67,7 @@ struct store_spec {
   double reference_area = 0;       ///< S [m²]
   double reference_length = 0;     ///< L [m]
   std::optional<double> radius;    ///< maximum body radius [m] (geometry)
+  std::optional<store_geometry_spec> geometry;  ///< body and fins (the slender-body aero model)
   bool operator==(const store_spec&) const = default;
 };
 
@@ -42,6 +76,9 @@ struct store_spec {
 /// The CG at carriage is W's origin.
 struct carriage_spec {
   double psi = 0, theta = 0, phi = 0;
+  /// The store CG at carriage in aircraft axes A (x forward, y starboard, z down) [m]; needed
+  /// with an aircraft flowfield.
+  std::optional<triple> cg_A;
   bool operator==(const carriage_spec&) const = default;
 };
 
@@ -109,7 +146,105 @@ struct ejector_spec {
   bool operator==(const ejector_spec&) const = default;
 };
 
-enum class aero_kind { none, constant, stability_derivatives, coefficient_history, grid_table };
+// ---------------------------------------------------------------------------------------------
+// The parent aircraft (report 002: vortex-lattice wing and pylon, source-distribution bodies)
+// ---------------------------------------------------------------------------------------------
+
+enum class thickness_form { naca_four_digit, naca_64a, ogive_flat_ogive };
+enum class camber_form { none, naca_four_digit };
+
+/// An airfoil section (`geometry/airfoil_section.hpp`).
+struct airfoil_spec {
+  thickness_form thickness = thickness_form::naca_64a;
+  double thickness_ratio = 0;          ///< t/c
+  bool closed_trailing_edge = true;    ///< naca_four_digit thickness
+  double nose_fraction = 0.25, tail_fraction = 0.25;  ///< ogive_flat_ogive
+  camber_form camber = camber_form::none;
+  double max_camber = 0, max_camber_position = 0.4;   ///< naca_four_digit mean line
+  bool operator==(const airfoil_spec&) const = default;
+};
+
+/// One streamwise section of a lifting surface.
+struct section_spec {
+  triple leading_edge_A{0, 0, 0};  ///< [m], aircraft axes A
+  double chord = 0;                ///< [m]
+  double incidence = 0;            ///< [rad]
+  airfoil_spec airfoil{};
+  bool operator==(const section_spec&) const = default;
+};
+
+enum class surface_kind_spec { wing, pylon };
+enum class spacing_kind { uniform, cosine, half_cosine_tip };
+
+struct surface_spec {
+  std::string name;
+  surface_kind_spec kind = surface_kind_spec::wing;
+  std::vector<section_spec> sections;
+  bool mirrored = false;
+  int chordwise_panels = 8, spanwise_panels = 16;
+  spacing_kind chordwise_spacing = spacing_kind::uniform, spanwise_spacing = spacing_kind::uniform;
+  bool operator==(const surface_spec&) const = default;
+};
+
+enum class body_kind_spec { fuselage, rack, store };
+
+/// A body of revolution placed in A (fuselage, rack, neighbouring store).
+struct aircraft_body_spec {
+  std::string name;
+  body_kind_spec kind = body_kind_spec::store;
+  std::vector<profile_segment_spec> profile;
+  triple nose_A{0, 0, 0};
+  triple nose_direction_A{1, 0, 0};
+  bool incidence_doublets = true;
+  bool operator==(const aircraft_body_spec&) const = default;
+};
+
+enum class body_source_kind { surface_tangency, slender_body };
+
+/// `aero/aircraft/aircraft_configuration.hpp` model_options.
+struct aircraft_options_spec {
+  double vortex_core_fraction = 0.1;
+  bool thickness_sources = true, fuselage_images = true;
+  body_source_kind body_sources = body_source_kind::surface_tangency;
+  int body_segments = 40;
+  bool operator==(const aircraft_options_spec&) const = default;
+};
+
+struct aircraft_spec {
+  std::vector<surface_spec> surfaces;
+  std::vector<aircraft_body_spec> bodies;
+  double reference_area = 0;  ///< [m²]; 0: the wings' area
+  aircraft_options_spec options{};
+  bool operator==(const aircraft_spec&) const = default;
+};
+
+/// Where the slender-body model takes the aircraft's perturbation velocity from.
+enum class flowfield_kind { uniform, vortex_lattice, grid };
+
+struct flowfield_spec {
+  flowfield_kind model = flowfield_kind::grid;
+  // grid: node spacing and the box around the store's path (`store_path_box`) [m]
+  double spacing = 0.1;
+  double drop_distance = 1.0, lateral_half_width = 0.3, aft_drift = 0.5, margin = 0.1;
+  bool operator==(const flowfield_spec&) const = default;
+};
+
+enum class afterbody_kind { none_aft_of_max_area, slender_body_to_base };
+
+/// Report 002's slender-body store loads (`aero/slender_body_aero.hpp`): CA is the one input.
+struct slender_body_spec {
+  double axial_force_coefficient = 0;  ///< CA
+  bool viscous_crossflow = true;
+  std::optional<double> crossflow_eta;  ///< η; absent: Jorgensen's Fig. 4 value
+  bool jorgensen_cos_half_alpha = true;
+  bool buoyancy = true, rotation_terms = true, fin_body_interference = true;
+  int gauss_points_per_segment = 6;
+  afterbody_kind afterbody = afterbody_kind::none_aft_of_max_area;
+  flowfield_spec flowfield{};
+  bool operator==(const slender_body_spec&) const = default;
+};
+
+enum class aero_kind { none, constant, stability_derivatives, coefficient_history, grid_table, slender_body };
 enum class range_policy { clamp, error };
 
 /// CA, CY, CN, Cl, Cm, Cn (report 003 conventions, aero/coefficients.hpp).
@@ -143,6 +278,7 @@ struct aero_spec {
   bool captive_trajectory = false;          ///< grid_table read in CTS quasi-steady mode
   range_policy out_of_range = range_policy::error;
   std::optional<damping_spec> damping;
+  slender_body_spec slender_body{};         ///< slender_body
   bool operator==(const aero_spec&) const = default;
 };
 
@@ -224,6 +360,7 @@ struct case_spec {
   flight_spec flight;
   ejector_spec ejector;
   aero_spec aero;
+  std::optional<aircraft_spec> aircraft;  ///< the parent aircraft (slender_body's flowfield)
   integrator_spec integrator;
   controller_spec step_controller;
   std::optional<constraint_spec> constraint;

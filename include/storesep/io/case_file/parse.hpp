@@ -323,6 +323,11 @@ inline std::string row_where(const csv_table& t, std::size_t row) {
 // Sections
 // ---------------------------------------------------------------------------------------------
 
+// Report 002's engineering method (defined in parse_slender_body.hpp, included at the end).
+inline store_geometry_spec parse_store_geometry(object_reader r);
+inline aircraft_spec parse_aircraft(object_reader r);
+inline void parse_slender_body(object_reader& r, slender_body_spec& s);
+
 inline store_spec parse_store(object_reader r) {
   using namespace detail;
   store_spec s;
@@ -351,6 +356,8 @@ inline store_spec parse_store(object_reader r) {
   s.reference_length = ref.checked("length", dimension::length, positive, "a reference length > 0");
   ref.finish();
   if (r.has("radius")) s.radius = r.checked("radius", dimension::length, positive, "a radius > 0");
+  if (r.has("geometry"))
+    s.geometry = parse_store_geometry(r.child("geometry", "an object {\"body\": [segments], \"fins\": [fin sets]}"));
   r.finish();
   return s;
 }
@@ -365,6 +372,8 @@ inline carriage_spec parse_carriage(object_reader r) {
     c.phi = a.checked("phi", dimension::angle, detail::finite, "a finite angle", 0.0);
     a.finish();
   }
+  if (const json* v = r.optional("cg_A"))
+    c.cg_A = detail::read_triple(*v, r.key_path("cg_A"), dimension::length, r.context().units);
   r.finish();
   return c;
 }
@@ -733,10 +742,12 @@ inline aero_spec parse_aero(object_reader r) {
        {"constant", aero_kind::constant},
        {"stability_derivatives", aero_kind::stability_derivatives},
        {"coefficient_history", aero_kind::coefficient_history},
-       {"grid_table", aero_kind::grid_table}},
-      std::nullopt, "the engineering models (slender_body and the aircraft flowfield) are not available in case files yet");
+       {"grid_table", aero_kind::grid_table},
+       {"slender_body", aero_kind::slender_body}},
+      std::nullopt);
   switch (s.model) {
     case aero_kind::none: break;
+    case aero_kind::slender_body: parse_slender_body(r, s.slender_body); break;
     case aero_kind::constant: {
       object_reader c = r.child("coefficients", "an object with CA, CY, CN, Cl, Cm, Cn");
       for (std::size_t i = 0; i < 6; ++i)
@@ -964,6 +975,8 @@ inline case_spec parse_case(const json& doc, const std::filesystem::path& base_d
   c.flight = parse_flight(r.child("flight", "an object describing the flight condition"));
   c.ejector = parse_ejector(r.child("ejector", "an object {\"model\": ...}"));
   c.aero = parse_aero(r.child("aero", "an object {\"model\": ...}"));
+  if (r.has("aircraft")) c.aircraft = parse_aircraft(r.child("aircraft", "an object {\"surfaces\", \"bodies\", ...}"));
+  else r.optional("aircraft");
   c.integrator = parse_integrator(r.required("integrator", "an integrator name"), ctx);
   c.step_controller = parse_step_controller(r.child("step_controller", "an object {\"model\": ...}"));
   if (r.has("constraint")) c.constraint = parse_constraint(r.child("constraint"));
@@ -990,6 +1003,27 @@ inline case_spec parse_case(const json& doc, const std::filesystem::path& base_d
     throw invalid_input("aero.damping", "nothing (missing)",
                         "the damping derivatives Clp, Cmq, Cnr of the captive-trajectory mode",
                         "give zeros for a CTS run without damping");
+  if (c.aero.model == aero_kind::slender_body) {
+    const slender_body_spec& sb = c.aero.slender_body;
+    if (!c.store.geometry)
+      throw invalid_input("store.geometry", "nothing (missing)",
+                          "the store's body and fins {\"body\", \"fins\"} (aero model \"slender_body\" needs them)");
+    if (c.aero.damping && sb.rotation_terms)
+      throw invalid_input("aero.damping", "rate damping derivatives with aero model \"slender_body\"",
+                          "no \"damping\": the slender-body model's rotation terms already give the damping "
+                          "(report 002), it would be counted twice",
+                          "set aero.options.rotation_terms to false to use handbook derivatives instead");
+    if (sb.flowfield.model != flowfield_kind::uniform) {
+      const std::string why = std::string("aero.flowfield.model \"") +
+                              (sb.flowfield.model == flowfield_kind::grid ? "grid" : "vortex_lattice") + "\" needs it";
+      if (!c.aircraft)
+        throw invalid_input("aircraft", "nothing (missing)", "the aircraft configuration {\"surfaces\", ...} (" + why + ")",
+                            "or use aero.flowfield.model \"uniform\" for the freestream alone");
+      if (!c.carriage.cg_A)
+        throw invalid_input("carriage.cg_A", "nothing (missing)",
+                            "the store CG at carriage [x, y, z] in aircraft axes (" + why + ")");
+    }
+  }
   return c;
 }
 
@@ -1021,3 +1055,5 @@ inline case_spec parse_case_text(const std::string& text, const std::filesystem:
 }
 
 }  // namespace storesep::io::case_file
+
+#include "storesep/io/case_file/parse_slender_body.hpp"  // IWYU pragma: export

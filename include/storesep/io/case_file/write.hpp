@@ -38,7 +38,143 @@ inline const char* ejector_name(ejector_kind k) {
   return "none";
 }
 
+inline const char* profile_shape_name(profile_shape k) {
+  switch (k) {
+    case profile_shape::tangent_ogive_nose: return "tangent_ogive_nose";
+    case profile_shape::conical_nose: return "conical_nose";
+    case profile_shape::cylinder: return "cylinder";
+    case profile_shape::frustum: return "frustum";
+    case profile_shape::tangent_ogive_boattail: return "tangent_ogive_boattail";
+  }
+  return "cylinder";
+}
+
+inline json_t profile_json(const std::vector<profile_segment_spec>& p) {
+  json_t a = json_t::array();
+  for (const profile_segment_spec& s : p) {
+    json_t j{{"shape", profile_shape_name(s.shape)}, {"length", s.length}};
+    if (s.shape != profile_shape::cylinder) j["radius"] = s.radius;
+    a.push_back(j);
+  }
+  return a;
+}
+
+inline json_t store_geometry_json(const store_geometry_spec& g) {
+  json_t fins = json_t::array();
+  for (const fin_set_spec& f : g.fins)
+    fins.push_back(json_t{{"count", f.count},
+                          {"orientation", f.orientation == fin_orientation::plus ? "+" : "x"},
+                          {"root_chord", f.root_chord},
+                          {"tip_chord", f.tip_chord},
+                          {"semispan", f.semispan},
+                          {"leading_edge_sweep", radians(f.leading_edge_sweep)},
+                          {"root_leading_edge_station", f.root_leading_edge_station}});
+  return json_t{{"body", profile_json(g.body)}, {"fins", fins}};
+}
+
+inline const char* spacing_name(spacing_kind k) {
+  switch (k) {
+    case spacing_kind::uniform: return "uniform";
+    case spacing_kind::cosine: return "cosine";
+    case spacing_kind::half_cosine_tip: return "half_cosine_tip";
+  }
+  return "uniform";
+}
+
+inline json_t airfoil_json(const airfoil_spec& a) {
+  json_t j;
+  j["thickness"] = a.thickness == thickness_form::naca_64a          ? "naca_64a"
+                   : a.thickness == thickness_form::naca_four_digit ? "naca_four_digit"
+                                                                    : "ogive_flat_ogive";
+  j["thickness_ratio"] = a.thickness_ratio;
+  if (a.thickness == thickness_form::naca_four_digit) j["closed_trailing_edge"] = a.closed_trailing_edge;
+  if (a.thickness == thickness_form::ogive_flat_ogive) {
+    j["nose_fraction"] = a.nose_fraction;
+    j["tail_fraction"] = a.tail_fraction;
+  }
+  j["camber"] = a.camber == camber_form::none ? "none" : "naca_four_digit";
+  if (a.camber == camber_form::naca_four_digit) {
+    j["max_camber"] = a.max_camber;
+    j["max_camber_position"] = a.max_camber_position;
+  }
+  return j;
+}
+
+inline json_t aircraft_json(const aircraft_spec& a) {
+  json_t surfaces = json_t::array();
+  for (const surface_spec& s : a.surfaces) {
+    json_t sections = json_t::array();
+    for (const section_spec& c : s.sections)
+      sections.push_back(json_t{{"leading_edge_A", array3(c.leading_edge_A)},
+                                {"chord", c.chord},
+                                {"incidence", radians(c.incidence)},
+                                {"airfoil", airfoil_json(c.airfoil)}});
+    surfaces.push_back(json_t{{"name", s.name},
+                              {"kind", s.kind == surface_kind_spec::wing ? "wing" : "pylon"},
+                              {"mirrored", s.mirrored},
+                              {"sections", sections},
+                              {"chordwise_panels", s.chordwise_panels},
+                              {"spanwise_panels", s.spanwise_panels},
+                              {"chordwise_spacing", spacing_name(s.chordwise_spacing)},
+                              {"spanwise_spacing", spacing_name(s.spanwise_spacing)}});
+  }
+  json_t bodies = json_t::array();
+  for (const aircraft_body_spec& b : a.bodies)
+    bodies.push_back(json_t{{"name", b.name},
+                            {"kind", b.kind == body_kind_spec::fuselage ? "fuselage"
+                                     : b.kind == body_kind_spec::rack   ? "rack"
+                                                                        : "store"},
+                            {"profile", profile_json(b.profile)},
+                            {"nose_A", array3(b.nose_A)},
+                            {"nose_direction_A", array3(b.nose_direction_A)},
+                            {"incidence_doublets", b.incidence_doublets}});
+  const aircraft_options_spec& o = a.options;
+  return json_t{{"surfaces", surfaces},
+                {"bodies", bodies},
+                {"reference_area", a.reference_area},
+                {"options",
+                 {{"vortex_core_fraction", o.vortex_core_fraction},
+                  {"thickness_sources", o.thickness_sources},
+                  {"fuselage_images", o.fuselage_images},
+                  {"body_sources", o.body_sources == body_source_kind::surface_tangency ? "surface_tangency" : "slender_body"},
+                  {"body_segments", o.body_segments}}}};
+}
+
+inline const char* flowfield_name(flowfield_kind k) {
+  switch (k) {
+    case flowfield_kind::uniform: return "uniform";
+    case flowfield_kind::vortex_lattice: return "vortex_lattice";
+    case flowfield_kind::grid: return "grid";
+  }
+  return "grid";
+}
+
+inline void write_slender_body(const slender_body_spec& s, json_t& aero) {
+  aero["CA"] = s.axial_force_coefficient;
+  json_t o{{"viscous_crossflow", s.viscous_crossflow},
+           {"jorgensen_cos_half_alpha", s.jorgensen_cos_half_alpha},
+           {"buoyancy", s.buoyancy},
+           {"rotation_terms", s.rotation_terms},
+           {"fin_body_interference", s.fin_body_interference},
+           {"gauss_points_per_segment", s.gauss_points_per_segment},
+           {"afterbody", s.afterbody == afterbody_kind::none_aft_of_max_area ? "none_aft_of_max_area"
+                                                                            : "slender_body_to_base"}};
+  if (s.crossflow_eta) o["crossflow_eta"] = *s.crossflow_eta;
+  aero["options"] = o;
+  json_t f{{"model", flowfield_name(s.flowfield.model)}};
+  if (s.flowfield.model == flowfield_kind::grid) {
+    f["spacing"] = s.flowfield.spacing;
+    f["drop_distance"] = s.flowfield.drop_distance;
+    f["lateral_half_width"] = s.flowfield.lateral_half_width;
+    f["aft_drift"] = s.flowfield.aft_drift;
+    f["margin"] = s.flowfield.margin;
+  }
+  aero["flowfield"] = f;
+}
+
 }  // namespace detail
+
+inline const char* flowfield_model_name(flowfield_kind k) { return detail::flowfield_name(k); }
 
 inline const char* aero_model_name(aero_kind k) {
   switch (k) {
@@ -47,6 +183,7 @@ inline const char* aero_model_name(aero_kind k) {
     case aero_kind::stability_derivatives: return "stability_derivatives";
     case aero_kind::coefficient_history: return "coefficient_history";
     case aero_kind::grid_table: return "grid_table";
+    case aero_kind::slender_body: return "slender_body";
   }
   return "none";
 }
@@ -130,11 +267,13 @@ inline nlohmann::json to_json(const case_spec& c) {
   if (c.store.mathematical_body) store["mathematical_body"] = true;
   store["reference"] = json_t{{"area", c.store.reference_area}, {"length", c.store.reference_length}};
   if (c.store.radius) store["radius"] = *c.store.radius;
+  if (c.store.geometry) store["geometry"] = detail::store_geometry_json(*c.store.geometry);
   j["store"] = store;
 
   j["carriage"] = json_t{{"attitude", {{"psi", detail::radians(c.carriage.psi)},
                                        {"theta", detail::radians(c.carriage.theta)},
                                        {"phi", detail::radians(c.carriage.phi)}}}};
+  if (c.carriage.cg_A) j["carriage"]["cg_A"] = detail::array3(*c.carriage.cg_A);
 
   json_t flight;
   switch (c.flight.input) {
@@ -219,6 +358,7 @@ inline nlohmann::json to_json(const case_spec& c) {
   aero["model"] = aero_model_name(c.aero.model);
   switch (c.aero.model) {
     case aero_kind::none: break;
+    case aero_kind::slender_body: detail::write_slender_body(c.aero.slender_body, aero); break;
     case aero_kind::constant: {
       json_t k;
       for (std::size_t i = 0; i < 6; ++i) k[coefficient_names[i]] = c.aero.constant[i];
@@ -263,6 +403,7 @@ inline nlohmann::json to_json(const case_spec& c) {
   if (c.aero.model != aero_kind::none && c.aero.damping)
     aero["damping"] = json_t{{"Clp", c.aero.damping->Clp}, {"Cmq", c.aero.damping->Cmq}, {"Cnr", c.aero.damping->Cnr}};
   j["aero"] = aero;
+  if (c.aircraft) j["aircraft"] = detail::aircraft_json(*c.aircraft);
 
   j["integrator"] = integrator_json(c.integrator);
   j["step_controller"] = controller_json(c.step_controller);

@@ -49,7 +49,7 @@ enum exit_code : int { ok = 0, run_failed = 1, bad_input = 2, internal_error = 3
 inline std::string no_aero_notice() {
   return "aero model \"none\": NO aerodynamic loads are applied. This run has ejector and gravity "
          "loads only (as report 003's validation cases); it is not a prediction of the real release. "
-         "The engineering aero model (slender body in the aircraft flowfield) is a later addition.";
+         "Aero model \"slender_body\" gives report 002's engineering loads (slender body in the aircraft flowfield).";
 }
 
 namespace detail {
@@ -101,7 +101,13 @@ inline void describe_case(const case_file::loaded_case& lc, const output_units& 
     }
   }
   out << "\n  aero:       " << case_file::aero_model_name(c.aero.model) << (c.aero.damping ? " + rate damping" : "")
-      << (c.aero.captive_trajectory ? " (captive-trajectory mode)" : "") << "\n";
+      << (c.aero.captive_trajectory ? " (captive-trajectory mode)" : "");
+  if (c.aero.model == case_file::aero_kind::slender_body)
+    out << ", CA " << c.aero.slender_body.axial_force_coefficient << " (the one aerodynamic input, report 002)";
+  out << "\n";
+  if (!s.aero_description.empty()) out << "              " << s.aero_description << "\n";
+  if (s.critical_mach)
+    out << "              estimated critical Mach of the configuration " << fixed(*s.critical_mach, 3) << "\n";
   if (c.aero.model == case_file::aero_kind::none) out << "  *** NOTE: " << no_aero_notice() << "\n";
   out << "  integrator: " << c.integrator.name << "; step controller: " << controller_text(c.step_controller)
       << "; end time " << c.termination.end_time << " s";
@@ -153,8 +159,9 @@ inline int run_case(const run_request& req, const case_file::policy_registry& re
     return internal_error;
   }
 
-  // 3. what it runs
+  // 3. what it runs, and whether the model is valid there
   detail::describe_case(*loaded, u, out);
+  for (const std::string& w : loaded->setup.warnings) err << "storesep_run: WARNING: " << w << "\n";
 
   // 4. run, recording in memory
   const double dt_guess = spec.step_controller.model == case_file::controller_kind::fixed ? spec.step_controller.dt : 1e-4;
@@ -189,6 +196,9 @@ inline int run_case(const run_request& req, const case_file::policy_registry& re
   sum.description = spec.description;
   sum.aero_model = case_file::aero_model_name(spec.aero.model);
   if (spec.aero.model == case_file::aero_kind::none) sum.notice = no_aero_notice();
+  sum.warnings = loaded->setup.warnings;
+  sum.critical_mach = loaded->setup.critical_mach;
+  sum.aero_description = loaded->setup.aero_description;
   sum.integrator = spec.integrator.name;
   sum.step_controller = case_file::controller_json(spec.step_controller);
   sum.units = u;
@@ -240,6 +250,7 @@ inline int run_case(const run_request& req, const case_file::policy_registry& re
     detail::print_state(*sum.final_state, u, out);
   }
   if (spec.aero.model == case_file::aero_kind::none) out << "  (no aerodynamic loads: see the note above)\n";
+  for (const std::string& w : sum.warnings) out << "  WARNING: " << w << "\n";
   out << "wrote " << (dir / "trajectory.csv").string() << ", loads.csv, summary.json, case_resolved.json"
       << (failure ? " (PARTIAL: the run failed)" : "") << "\n";
 

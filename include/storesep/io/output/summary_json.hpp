@@ -5,7 +5,9 @@
 /// `name` and `t` [s], e.g. "aft piston cut-off"), the final state in output units (the
 /// trajectory CSV's columns), step and right-hand-side counts, wall time, the files written,
 /// and for a failed run the failure (reason, time, step, message, last good state) with
-/// `partial_output: true` (the CSV files then end at the last accepted step).
+/// `partial_output: true` (the CSV files then end at the last accepted step). `warnings` lists
+/// validity warnings (a flight Mach number above the configuration's estimated critical Mach,
+/// with `critical_mach_estimate`); empty when there are none.
 
 #include <filesystem>
 #include <fstream>
@@ -35,6 +37,9 @@ struct run_summary {
   std::string status;  ///< run_status name, or "failed"
   std::string aero_model;
   std::string notice;  ///< a plain warning (aero "none"), empty otherwise
+  std::vector<std::string> warnings;     ///< validity warnings (e.g. above the critical Mach)
+  std::optional<double> critical_mach;   ///< the configuration's estimate (aircraft flowfields)
+  std::string aero_description;          ///< how the aero model was built (slender body)
   std::string integrator;
   nlohmann::json step_controller;
   output_units units{};
@@ -54,6 +59,9 @@ inline nlohmann::json to_json(const run_summary& s) {
   j["status"] = s.status;
   j["aero_model"] = s.aero_model;
   if (!s.notice.empty()) j["notice"] = s.notice;
+  if (!s.aero_description.empty()) j["aero_description"] = s.aero_description;
+  if (s.critical_mach) j["critical_mach_estimate"] = *s.critical_mach;
+  j["warnings"] = s.warnings;
   j["integrator"] = s.integrator;
   j["step_controller"] = s.step_controller;
   j["units"] = s.units.name();
