@@ -34,10 +34,14 @@ struct grid_box {
 /// The box a store's path can occupy in its first second: around the carriage CG, the store's
 /// length fore and aft plus `aft_drift` further aft (the store falls behind the aircraft under
 /// drag), ± `lateral_half_width` sideways, and from `margin` above the carriage CG to
-/// `drop_distance` + `margin` below it (z is down). All lengths [m]. Keep `margin` below the
-/// store radius: the box then stays clear of the pylon's lower edge, whose trailing vortex (a
-/// concentrated filament of the lattice) no grid resolves within about a panel width; points
-/// outside the box are evaluated directly.
+/// `drop_distance` + `margin` below it (z is down). All lengths [m]. Points outside the box are
+/// evaluated directly. The choice of `margin` is a trade-off: below the store radius the box
+/// stays clear of the pylon's lower edge, whose trailing vortex (a concentrated filament of the
+/// lattice) no grid resolves within about a panel width, but the upper fins then start outside
+/// the box and cross into it, a small jump in the loads that fixed-step integration feels;
+/// a margin that keeps every station inside (0.35 m for the WL/AD store) gives a continuous
+/// right-hand side at the price of a larger interpolation error next to the pylon (measured:
+/// 1.6 % of V∞ at carriage, `benchmarks/aero_trajectory_bench.cpp`).
 inline grid_box store_path_box(const Eigen::Vector3d& carriage_cg_A, double store_length,
                                double drop_distance, double lateral_half_width,
                                double aft_drift = 0.0, double margin = 0.1) {

@@ -100,8 +100,9 @@ struct horseshoe_elements {
   }
 };
 
-/// Straight line sources of constant strength density (unit-strength kernels).
-struct line_source_elements {
+/// The geometry shared by line sources and line doublets: straight segments from a along unit
+/// e of length L, with a core radius δ; padded to whole blocks with harmless unit segments.
+struct line_segments {
   Eigen::ArrayXd ax, ay, az, ex, ey, ez, length, core2;
   Eigen::Index count = 0;
 
@@ -123,6 +124,10 @@ struct line_source_elements {
     length[k] = L;
     core2[k] = core_radius * core_radius;
   }
+};
+
+/// Straight line sources of constant strength density (unit-strength kernels).
+struct line_source_elements : line_segments {
 
   void block(Eigen::Index k, double px, double py, double pz, block_array& qx, block_array& qy,
              block_array& qz) const {
@@ -147,26 +152,12 @@ struct line_source_elements {
 
 /// Straight line doublets with a doublet-density vector μ ⊥ e per element (held here, since a
 /// doublet's strength has two components).
-struct line_doublet_elements {
-  Eigen::ArrayXd ax, ay, az, ex, ey, ez, length, core2, mux, muy, muz;
-  Eigen::Index count = 0;
+struct line_doublet_elements : line_segments {
+  Eigen::ArrayXd mux, muy, muz;
 
   void resize(Eigen::Index n) {
-    count = n;
-    const Eigen::Index m = padded_size(n);
-    for (Eigen::ArrayXd* a : {&ax, &ay, &az, &ey, &ez, &mux, &muy, &muz}) a->setZero(m);
-    ex.setOnes(m);
-    length.setOnes(m);
-    core2.setOnes(m);
-  }
-  Eigen::Index padded() const { return ax.size(); }
-  void set(Eigen::Index k, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double core_radius) {
-    const Eigen::Vector3d d = b - a;
-    const double L = d.norm();
-    ax[k] = a.x(), ay[k] = a.y(), az[k] = a.z();
-    ex[k] = d.x() / L, ey[k] = d.y() / L, ez[k] = d.z() / L;
-    length[k] = L;
-    core2[k] = core_radius * core_radius;
+    line_segments::resize(n);
+    for (Eigen::ArrayXd* a : {&mux, &muy, &muz}) a->setZero(padded());
   }
 
   /// Velocities of elements k..k+block−1 with their own strengths μ at point p.
