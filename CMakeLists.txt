@@ -40,7 +40,14 @@ install(FILES ${PROJECT_BINARY_DIR}/storesepConfig.cmake ${PROJECT_BINARY_DIR}/s
 # Project-wide settings for our own binaries (not propagated to consumers).
 # ---------------------------------------------------------------------------
 add_library(storesep_warnings INTERFACE)
-target_compile_options(storesep_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+target_compile_options(storesep_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# Warnings are errors in the production configuration (Release, what the README's test command
+# builds). The sanitizer configuration is there for its run-time checks and is built at -O1,
+# where GCC 12 reports different (flow-sensitive, often false) -Wmaybe-uninitialized warnings
+# inside Eigen and Catch2: there they stay warnings.
+if(NOT STORESEP_SANITIZE)
+  target_compile_options(storesep_warnings INTERFACE -Werror)
+endif()
 if(STORESEP_SANITIZE)
   target_compile_options(storesep_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                      -fno-sanitize-recover=all)
