@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 
+#include "support/helpers.hpp"
+
 #include "storesep/aero/aircraft/aircraft_flowfield.hpp"
 #include "storesep/aero/aircraft/wlad_configuration.hpp"
 #include "storesep/geometry/airfoil_section.hpp"
@@ -12,19 +14,9 @@
 
 using namespace storesep;
 using namespace storesep::geometry;
+using storesep::test::field_of_error;
 
 namespace {
-/// Runs `f` and returns the field named by the `invalid_input` it throws ("" if none).
-template <class F>
-std::string field_of_error(F&& f) {
-  try {
-    f();
-  } catch (const invalid_input& e) {
-    return e.field();
-  }
-  return "";
-}
-
 lifting_surface simple_wing() {
   return lifting_surface::trapezoidal_wing("wing", Eigen::Vector3d::Zero(), 2.0, 1.0, 4.0, 0.3, 0.0,
                                            airfoil_section::naca_64a(0.1), true);

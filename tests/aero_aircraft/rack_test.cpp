@@ -8,24 +8,17 @@
 #include <numbers>
 #include <string>
 
+#include "support/helpers.hpp"
+
 #include "lattice_cases.hpp"
 #include "storesep/aero/aircraft/wlad_configuration.hpp"
 #include "storesep/geometry/ejector_rack.hpp"
 
 using namespace storesep;
 using namespace storesep::geometry;
+using storesep::test::field_of_error;
 
 namespace {
-template <class F>
-std::string field_of_error(F&& f) {
-  try {
-    f();
-  } catch (const invalid_input& e) {
-    return e.field();
-  }
-  return "";
-}
-
 /// A store like the generic store (3.02 m, radius 0.254 m) and a TER beam (radius 0.1 m,
 /// 4 m long) on a starboard pylon.
 body_of_revolution store_shape() {

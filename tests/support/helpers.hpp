@@ -4,12 +4,25 @@
 
 #include <catch2/catch.hpp>
 #include <sstream>
+#include <string>
 
+#include "storesep/core/error.hpp"
 #include "storesep/core/units.hpp"
 #include "storesep/dynamics/mass_properties.hpp"
 #include "storesep/environment/flight_condition.hpp"
 
 namespace storesep::test {
+
+/// Runs `f` and returns the field named by the `invalid_input` it throws ("" if none).
+template <class F>
+std::string field_of_error(F&& f) {
+  try {
+    f();
+  } catch (const invalid_input& e) {
+    return e.field();
+  }
+  return "";
+}
 
 /// The WL/AD generic store (report 003 Table 1): 2000 lbf, Ixx 20, Iyy = Izz 360 slug ft²,
 /// CG 4.65 ft aft of the nose.
