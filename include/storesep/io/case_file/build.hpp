@@ -247,6 +247,7 @@ inline run_options build_options(const termination_spec& t) {
   o.max_step = t.max_step;
   o.min_step = t.min_step;
   o.event_tolerance = t.event_tolerance;
+  o.max_steps = t.max_steps;
   try {
     o.validate(0.0);
   } catch (const invalid_input& e) {  // the library names run.*; the case file says termination.*

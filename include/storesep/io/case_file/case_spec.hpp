@@ -334,12 +334,18 @@ struct constraint_spec {
   bool operator==(const constraint_spec&) const = default;
 };
 
+inline constexpr std::size_t default_max_steps = 10'000'000;
+inline constexpr std::size_t default_max_output_bytes = std::size_t{2} << 30;  ///< 2 GiB
+inline constexpr std::size_t min_output_bytes = std::size_t{1} << 20;          ///< 1 MiB
+
 struct termination_spec {
   double end_time = 0;                             ///< [s]
   double max_distance_from_carriage = unlimited;   ///< [m]
   double max_step = unlimited;                     ///< [s]
   double min_step = 1e-10;                         ///< [s]
   double event_tolerance = 1e-10;                  ///< [s]
+  /// Accepted-step budget (run_options::max_steps; the run stops with `reached_step_limit`).
+  std::size_t max_steps = default_max_steps;
   bool operator==(const termination_spec&) const = default;
 };
 
@@ -349,6 +355,8 @@ struct output_spec {
   double min_interval = 0;        ///< and no closer than this [s]
   unit_system units = unit_system::si;  ///< of the CSV files and the summary
   bool plots = false;             ///< run scripts/plot.sh after the run
+  /// Budget for the written CSV files together [bytes] (the runner enforces it).
+  std::size_t max_bytes = default_max_output_bytes;
   bool operator==(const output_spec&) const = default;
 };
 

@@ -928,6 +928,7 @@ inline termination_spec parse_termination(object_reader r) {
     throw invalid_input(r.key_path("max_step"), detail::si_text(t.max_step, dimension::time),
                         "a step >= termination.min_step = " + detail::si_text(t.min_step, dimension::time));
   t.event_tolerance = r.checked("event_tolerance", dimension::time, positive, "a time tolerance > 0 s", t.event_tolerance);
+  t.max_steps = r.count_or("max_steps", default_max_steps, 1);
   r.finish();
   return t;
 }
@@ -941,6 +942,7 @@ inline output_spec parse_output(object_reader r, unit_system case_units, const s
   o.units = case_units;
   if (r.has("units")) o.units = unit_system_from_name(r.text("units", "\"SI\" or \"ft-slug-lbf\""), r.key_path("units"));
   o.plots = r.flag_or("plots", false);
+  o.max_bytes = r.count_or("max_bytes", default_max_output_bytes, min_output_bytes);
   r.finish();
   return o;
 }
@@ -948,6 +950,60 @@ inline output_spec parse_output(object_reader r, unit_system case_units, const s
 // ---------------------------------------------------------------------------------------------
 // The whole case
 // ---------------------------------------------------------------------------------------------
+
+namespace detail {
+
+inline std::string seconds(double v) { return si_text(v, dimension::time); }
+
+/// The step sizes of the controller against the run's bounds and budget (all at load time: a
+/// step the simulator would refuse is an input error, not a numerical failure of the run).
+/// The fixed controller's `dt` must lie in [termination.min_step, termination.max_step] (the
+/// simulator would otherwise clip it to max_step silently, or stop with a step underflow), and
+/// end_time / dt must fit termination.max_steps. The adaptive controllers' smallest step
+/// (dt_min, or initial_dt) must not be below min_step; dt_max above max_step is allowed (max_step
+/// caps every step). event_tolerance must be shorter than the run.
+inline void check_step_sizes(const controller_spec& k, const termination_spec& t) {
+  const std::string min_step = "termination.min_step = " + seconds(t.min_step);
+  auto not_below_min = [&](double v, const char* key) {
+    if (!(v >= t.min_step))
+      throw invalid_input(std::string("step_controller.") + key, seconds(v), "a step >= " + min_step,
+                          "the simulator refuses steps below termination.min_step; lower min_step or raise " +
+                              std::string(key));
+  };
+  switch (k.model) {
+    case controller_kind::fixed: {
+      not_below_min(k.dt, "dt");
+      if (k.dt > t.max_step)
+        throw invalid_input("step_controller.dt", seconds(k.dt),
+                            "a step <= termination.max_step = " + seconds(t.max_step),
+                            "the fixed controller takes exactly dt; remove termination.max_step or lower dt");
+      const double steps = std::ceil(t.end_time / k.dt * (1.0 - 1e-6));
+      if (steps > static_cast<double>(t.max_steps))
+        throw invalid_input("termination.max_steps", std::to_string(t.max_steps),
+                            "at least end_time / dt = " + seconds(t.end_time) + " / " + seconds(k.dt) + " = " +
+                                storesep::detail::to_text(steps) + " steps (step_controller.dt is fixed)",
+                            "raise termination.max_steps, raise step_controller.dt or shorten termination.end_time");
+      break;
+    }
+    case controller_kind::fuzzy_logic:
+    case controller_kind::inverse_rate_law:
+      not_below_min(k.dt_min, "dt_min");
+      if (!(k.dt_min < k.dt_max))
+        throw invalid_input("step_controller.dt_max", seconds(k.dt_max), "a step > step_controller.dt_min = " + seconds(k.dt_min));
+      if (!(k.initial_dt >= k.dt_min && k.initial_dt <= k.dt_max))
+        throw invalid_input("step_controller.initial_dt", seconds(k.initial_dt),
+                            "a step in [dt_min, dt_max] = [" + seconds(k.dt_min) + ", " + seconds(k.dt_max) + "]");
+      break;
+    case controller_kind::angular_rate_limit: not_below_min(k.dt_max, "dt_max"); break;
+    case controller_kind::error_controlled:
+    case controller_kind::odeint_step_control: not_below_min(k.initial_dt, "initial_dt"); break;
+  }
+  if (!(t.event_tolerance < t.end_time))
+    throw invalid_input("termination.event_tolerance", seconds(t.event_tolerance),
+                        "a time tolerance shorter than termination.end_time = " + seconds(t.end_time));
+}
+
+}  // namespace detail
 
 /// A case from its JSON document. `base_dir` is where relative CSV paths start; `default_name`
 /// names the case when it has no "name" (the file's stem).
@@ -989,6 +1045,7 @@ inline case_spec parse_case(const json& doc, const std::filesystem::path& base_d
     c.output.units = units;
   }
   r.finish();
+  detail::check_step_sizes(c.step_controller, c.termination);
 
   // The integrator and the controller must go together (simulator/policies.hpp mandates).
   const integrator_name& i = *find_integrator(c.integrator.name);

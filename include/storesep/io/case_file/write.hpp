@@ -430,13 +430,15 @@ inline nlohmann::json to_json(const case_spec& c) {
   if (std::isfinite(c.termination.max_step)) term["max_step"] = c.termination.max_step;
   term["min_step"] = c.termination.min_step;
   term["event_tolerance"] = c.termination.event_tolerance;
+  term["max_steps"] = c.termination.max_steps;
   j["termination"] = term;
 
   j["output"] = json_t{{"directory", c.output.directory},
                        {"every_n_steps", c.output.every_n_steps},
                        {"min_interval", c.output.min_interval},
                        {"units", to_string(c.output.units)},
-                       {"plots", c.output.plots}};
+                       {"plots", c.output.plots},
+                       {"max_bytes", c.output.max_bytes}};
   return j;
 }
 
