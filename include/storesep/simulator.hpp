@@ -108,11 +108,18 @@ class simulator {
       rs_.h = S(controller_.initial_step(start));
     }
     auto obs = std::forward_as_tuple(observers...);
+    // A termination criterion already met at the start (an initial offset beyond the distance
+    // limit) ends the run there: events fire on sign changes only, so the loop never would.
+    const bool at_distance =
+        std::isfinite(opts.max_distance_from_carriage) &&
+        event_value({event_source::distance, 0, {}}, rs_.t, rs_.x, opts) <= 0.0;
+    if (at_distance) rs_.events.push_back({"distance from carriage reached", value_of(rs_.t)});
     // A monitor may end the run at carriage already (a store that starts in collision).
-    const monitor_verdict v0 = notify(obs, S(0), false, false);
+    const monitor_verdict v0 = notify(obs, S(0), at_distance, at_distance);
     if (v0 != monitor_verdict::proceed)
       return result(v0 == monitor_verdict::collision ? run_status::collision
                                                      : run_status::stopped_by_monitor);
+    if (at_distance) return result(run_status::reached_distance);
     return advance(opts, obs);
   }
 
@@ -136,6 +143,12 @@ class simulator {
     serialize_run_state(ar);
     // The policies are initialised with the restored carriage state, as in the run that wrote
     // the text (they may derive configuration from it), then get their mutable state back.
+    validate_state(rs_.x, "restart.state", 1e-6);
+    validate_state(rs_.carriage, "restart.carriage", 1e-6);
+    require(std::isfinite(value_of(rs_.t)) && value_of(rs_.t) >= 0.0, "restart.t", value_of(rs_.t),
+            "a finite time >= 0 s");
+    require(std::isfinite(value_of(rs_.h)) && value_of(rs_.h) > 0.0, "restart.h", value_of(rs_.h),
+            "a finite step > 0 s");
     initialise_policies();
     serialize_policies(ar);
     ar.expect_end();
@@ -178,10 +191,13 @@ class simulator {
     std::string name;
   };
 
-  static void validate_state(const rigid_body_state<S>& x, const std::string& field) {
+  /// `tolerance`: on the quaternion's norm (1e-9 for a state given; a restored one may carry
+  /// the integrator's drift, which stays far below 1e-6).
+  static void validate_state(const rigid_body_state<S>& x, const std::string& field, double tolerance = 1e-9) {
     require(is_finite(x), field, "a state with NaN or Inf", "finite position, velocity, attitude and rates");
     const double n = value_of(x.q_WB.norm());
-    require(std::abs(n - 1.0) <= 1e-9, field + ".q_WB", n, "a unit quaternion (norm 1 within 1e-9)");
+    require(std::abs(n - 1.0) <= tolerance, field + ".q_WB", n,
+            "a unit quaternion (norm 1 within " + detail::to_text(tolerance) + ")");
   }
 
   void initialise_policies() {
@@ -522,7 +538,8 @@ class simulator {
     ar.value("rejected", rs_.rejected);
     ar.value("evaluations", rs_.evaluations);
     std::size_t n = rs_.events.size();
-    ar.value("events", n);
+    // each event is at least "event.name 0 \nevent.t 0x0p+0\n" (28 bytes) of text
+    ar.count("events", n, 28);
     rs_.events.resize(n);
     for (auto& e : rs_.events) {
       ar.string("event.name", e.name);

@@ -68,6 +68,7 @@ TEST_CASE("A case using every section and option survives parse, write, parse un
   // The other models and sections, in a second case.
   json d = test::valid_case();
   d["units"] = "SI";
+  d["flight"]["airspeed"] = 293.0;  // m/s now: a = V/M = 308 m/s (961.3 m/s would imply 1012 m/s, no air)
   d["ejector"] = {{"model", "prescribed_motion"},
                   {"table", {{0, 0, 0, 0, 0, 0, 0}, {0.05, 0, 0, 0.1, 0.5, 2, -1}, {0.1, 0, 0.01, 0.3, 1, 3, -2}}},
                   {"velocity_estimate", "report_003_one_sided"}};

@@ -30,7 +30,7 @@ namespace storesep {
 enum class inertia_check { physical, positive_definite_only };
 
 /// Validated mass properties. Invariants (checked at construction, `invalid_input` otherwise):
-/// mass finite and > 0; inertia finite, symmetric, positive definite, and (unless
+/// mass finite and > 0; CG position finite; inertia finite, symmetric, positive definite, and (unless
 /// `inertia_check::positive_definite_only`) its principal moments obey the triangle
 /// inequalities I1 + I2 ≥ I3 (a real mass distribution).
 template <class Scalar>
@@ -94,6 +94,10 @@ class mass_properties {
   void validate(const std::string& field) const {
     const double m = value_of(mass_);
     require(std::isfinite(m) && m > 0.0, field + ".mass", m, "a finite mass > 0 kg");
+    const Eigen::Vector3d cg(value_of(cg_from_reference_B_.x()), value_of(cg_from_reference_B_.y()),
+                             value_of(cg_from_reference_B_.z()));
+    require(cg.allFinite(), field + ".cg_from_reference_B", detail::to_text(cg.transpose()),
+            "a finite CG position [m]");
     Eigen::Matrix3d I;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) I(r, c) = value_of(inertia_B_(r, c));

@@ -184,6 +184,10 @@ class piston_ejector {
             at + (p.law == force_law::constant ? ".force_B" : ".direction_B"), text3(p.direction_B),
             "a finite, non-zero vector (the piston's line of action)",
             "a zero force vector has no direction");
+    // As `piston::canted`'s |cant| < 90 deg: a piston pushes the store down, away from the pylon.
+    require(value_of(p.direction_B.z()) > 0.0, at + (p.law == force_law::constant ? ".force_B" : ".direction_B"),
+            text3(p.direction_B), "a line of action with a positive body-z component",
+            "a piston must push the store downwards, not pull it into the pylon");
     const double s = value_of(p.stroke);
     require(std::isfinite(s) && s > 0.0, at + ".stroke", s, "a stroke length > 0 m");
     if (p.law == force_law::constant) {

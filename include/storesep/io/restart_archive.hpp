@@ -12,6 +12,8 @@
 /// Format: one item a line, `name value...`; strings as `name <length> <bytes>`.
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cstddef>
 #include <cstdlib>
 #include <istream>
 #include <ostream>
@@ -73,6 +75,17 @@ class restart_archive {
                           "the restart file was written by a different policy set or is damaged");
   }
 
+  /// A count of items that follow, each at least `min_bytes_per_item` of text: on reading, a
+  /// count the rest of the text cannot hold is an error before anything is allocated.
+  /// @throws invalid_input naming the item.
+  void count(const char* name, std::size_t& n, std::size_t min_bytes_per_item) {
+    value(name, n);
+    if (reading() && n > remaining() / std::max<std::size_t>(min_bytes_per_item, 1))
+      fail(name, "a count the rest of the text can hold (at most " +
+                     std::to_string(remaining() / std::max<std::size_t>(min_bytes_per_item, 1)) + ", got " +
+                     std::to_string(n) + ")");
+  }
+
   void string(const char* name, std::string& s) {
     if (!reading()) {
       out_ << name << ' ' << s.size() << ' ' << s << '\n';
@@ -80,6 +93,9 @@ class restart_archive {
       expect(name);
       std::size_t n = 0;
       if (!(in_ >> n)) fail(name, "a string length");
+      if (n > remaining())
+        fail(name, "a string length within the rest of the text (" + std::to_string(remaining()) +
+                       " bytes, got " + std::to_string(n) + ")");
       in_.get();  // the separating space
       s.resize(n);
       in_.read(s.data(), static_cast<std::streamsize>(n));
@@ -130,6 +146,13 @@ class restart_archive {
       throw invalid_input("restart." + std::string(name), "'" + tok + "'",
                           "the item '" + std::string(name) + "'",
                           "the restart file was written by a different policy set or is damaged");
+  }
+  /// Bytes of text not read yet.
+  std::size_t remaining() {
+    const std::streampos at = in_.tellg();
+    if (at < 0) return 0;
+    const std::size_t pos = static_cast<std::size_t>(at), size = in_.str().size();
+    return pos < size ? size - pos : 0;
   }
   [[noreturn]] void fail(const char* name, const std::string& what) {
     throw invalid_input("restart." + std::string(name), "unreadable", what);

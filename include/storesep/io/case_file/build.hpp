@@ -11,9 +11,11 @@
 /// controller settings) is done when it returns, before anything is run or written.
 
 #include <filesystem>
+#include <initializer_list>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -69,6 +71,24 @@ struct case_setup {
 
 namespace detail {
 inline Eigen::Vector3d vec(const triple& t) { return Eigen::Vector3d(t[0], t[1], t[2]); }
+
+/// Runs `make`, renaming the library's key paths in its invalid_input to the case file's: each
+/// (library suffix, case suffix) pair replaces the first occurrence of the library name.
+template <class F>
+auto with_case_keys(F&& make, std::initializer_list<std::pair<std::string_view, std::string_view>> renames) {
+  try {
+    return make();
+  } catch (const invalid_input& e) {
+    std::string f = e.field();
+    for (const auto& [lib, key] : renames)
+      if (const std::size_t at = f.find(lib); at != std::string::npos) {
+        f.replace(at, lib.size(), key);
+        break;
+      }
+    if (f == e.field()) throw;
+    throw invalid_input(f, e.value(), e.expected());
+  }
+}
 template <class>
 inline constexpr bool always_false = false;
 }  // namespace detail
@@ -79,13 +99,32 @@ inline constexpr bool always_false = false;
 inline mass_properties<double> build_store(const store_spec& s) {
   mat3<double> I;
   I << s.Ixx, -s.Ixy, -s.Ixz, -s.Ixy, s.Iyy, -s.Iyz, -s.Ixz, -s.Iyz, s.Izz;
-  return mass_properties<double>(s.mass, I, Eigen::Vector3d(-s.cg_from_nose, 0, 0), "store",
-                                 s.mathematical_body ? inertia_check::positive_definite_only
-                                                     : inertia_check::physical);
+  return detail::with_case_keys(
+      [&] {
+        return mass_properties<double>(s.mass, I, Eigen::Vector3d(-s.cg_from_nose, 0, 0), "store",
+                                       s.mathematical_body ? inertia_check::positive_definite_only
+                                                           : inertia_check::physical);
+      },
+      {{"store.cg_from_reference_B", "store.cg_from_nose"}});
 }
 
-/// @throws invalid_input naming "flight.<field>".
+inline flight_condition<double> build_flight_condition(const flight_spec& f);
+
+/// @throws invalid_input naming "flight.<field>" (the case's keys).
 inline flight_condition<double> build_flight(const flight_spec& f) {
+  // The library names the derived quantities: a = V/M is the case's mach; the atmosphere's
+  // density and speed of sound are its altitude.
+  const bool by_altitude = f.input == freestream_input::altitude_mach || f.input == freestream_input::altitude_airspeed;
+  return detail::with_case_keys(
+      [&] { return build_flight_condition(f); },
+      {{"flight.speed_of_sound", by_altitude ? "flight.altitude"
+                                             : (f.input == freestream_input::density_airspeed_mach ? "flight.mach"
+                                                                                                   : "flight.speed_of_sound")},
+       {"flight.density", by_altitude ? "flight.altitude" : "flight.density"},
+       {"flight.airspeed", f.input == freestream_input::altitude_mach ? "flight.mach" : "flight.airspeed"}});
+}
+
+inline flight_condition<double> build_flight_condition(const flight_spec& f) {
   const flight_attitude<double> att{f.angle_of_attack, f.sideslip, f.flight_path_angle};
   flight_condition<double> fc;
   switch (f.input) {
@@ -117,8 +156,40 @@ inline rigid_body_state<double> build_carriage(const carriage_spec& c, const fli
   return x;
 }
 
-/// @throws invalid_input naming "ejector.…" (pistons, force curves, the prescribed table).
+inline any_ejector<double> build_ejector_policy(const ejector_spec& e);
+
+/// @throws invalid_input naming "ejector.…" (pistons, force curves, the prescribed table) by
+///         the case file's keys.
 inline any_ejector<double> build_ejector(const ejector_spec& e) {
+  try {
+    return build_ejector_policy(e);
+  } catch (const invalid_input& err) {
+    // Library names -> case keys: pistons, force-curve points ([argument, force] pairs) and
+    // prescribed-table rows ([t, x, y, z, psi, theta, phi]).
+    using rename = std::pair<const char*, const char*>;
+    static const std::vector<rename> general = {
+        {".point_B", ".station"},  {".direction_B", ".direction"}, {".force_B", ".direction"},
+        {".offset_P", ".offset"},  {".velocity_P", ".velocity"},   {".angular_velocity_B", ".angular_velocity"},
+        {".curve", ".force_curve"}};
+    static const std::vector<rename> points = {{"].argument", "][0]"}, {"].force", "][1]"}};
+    static const std::vector<rename> rows = {{"].t", "][0]"},   {"].x", "][1]"},     {"].y", "][2]"}, {"].z", "][3]"},
+                                             {"].psi", "][4]"}, {"].theta", "][5]"}, {"].phi", "][6]"}};
+    const std::string& lib_field = err.field();
+    const std::vector<rename>& renames = lib_field.find(".points[") != std::string::npos  ? points
+                                         : lib_field.find(".table[") != std::string::npos ? rows
+                                                                                           : general;
+    std::string f = err.field();
+    for (const auto& [lib, key] : renames)
+      if (const std::size_t at = f.rfind(lib); at != std::string::npos) {
+        f.replace(at, std::string_view(lib).size(), key);
+        break;
+      }
+    if (f == err.field()) throw;
+    throw invalid_input(f, err.value(), err.expected());
+  }
+}
+
+inline any_ejector<double> build_ejector_policy(const ejector_spec& e) {
   using namespace ejectors;
   switch (e.model) {
     case ejector_kind::none: return no_ejector<double>{};
@@ -321,6 +392,24 @@ inline void validate_controller(const controller_spec& s) {
   }
 }
 
+/// The store clear of the aircraft's surfaces at its starting pose too: the initial-separation
+/// form starts it displaced from carriage (Pylon axes = the store's axes at carriage, report
+/// 003 appendix G), which must not put it into the pylon or the wing.
+/// @throws invalid_input naming "ejector.offset".
+inline void check_starting_clearance(const case_spec& c) {
+  if (c.ejector.model != ejector_kind::initial_separation) return;
+  if (!c.store.geometry || !c.aircraft || !c.carriage.cg_A) return;
+  if (c.ejector.offset == triple{0, 0, 0}) return;  // the carriage pose, checked already
+  const geometry::store_geometry g = make_store_geometry(c.store);
+  const aero::aircraft::aircraft_configuration a = make_aircraft(*c.aircraft);
+  const aero::carriage_placement p = make_carriage_placement(c.carriage);
+  const Eigen::Matrix3d R_AB = p.attitude_AB.toRotationMatrix();
+  const Eigen::Vector3d cg_A = p.cg_A + R_AB * detail::vec(c.ejector.offset);
+  const geometry::placed_store_body body{&g.body, cg_A + R_AB * Eigen::Vector3d(c.store.cg_from_nose, 0, 0),
+                                         R_AB * Eigen::Vector3d(-1, 0, 0)};
+  geometry::require_carriage_clearance(body, a.surfaces, "ejector.offset");
+}
+
 /// Builds (and so validates) every piece of a parsed case.
 /// @throws invalid_input naming the key path of the offending field.
 inline case_setup build_case(const case_spec& c) {
@@ -337,6 +426,7 @@ inline case_setup build_case(const case_spec& c) {
   if (c.store.geometry) (void)make_store_geometry(c.store);  // fins on the body, radius
   if (c.aircraft) (void)make_aircraft(*c.aircraft);          // the whole configuration
   check_carriage_clearance(c);
+  check_starting_clearance(c);
   if (c.aero.model == aero_kind::slender_body) {
     slender_body_build b = build_slender_body(c, s.flight);
     s.aero = std::move(b.aero);

@@ -67,6 +67,7 @@ struct store_spec {
   double reference_area = 0;       ///< S [m²]
   double reference_length = 0;     ///< L [m]
   std::optional<double> radius;    ///< maximum body radius [m] (geometry)
+  std::optional<double> length;    ///< body length, nose to base [m] (checks stations without a geometry)
   std::optional<store_geometry_spec> geometry;  ///< body and fins (the slender-body aero model)
   bool operator==(const store_spec&) const = default;
 };

@@ -47,9 +47,40 @@ struct parse_context {
 
 namespace detail {
 
-/// A JSON value for an error message, shortened.
+/// Appends at most about `budget` characters of `v` to `out`, descending at most `depth` levels:
+/// never serialises a huge or deeply nested value whole.
+inline void shown_into(std::string& out, const json& v, std::size_t budget, int depth) {
+  if (out.size() > budget) return;
+  if (v.is_string()) {
+    const std::string& t = v.get_ref<const std::string&>();
+    out += json(t.substr(0, budget)).dump();
+  } else if (v.is_array() || v.is_object()) {
+    const bool array = v.is_array();
+    out += array ? '[' : '{';
+    if (depth <= 0 && !v.empty()) out += "...";
+    else
+      for (auto it = v.begin(); it != v.end(); ++it) {
+        if (it != v.begin()) out += ", ";
+        if (out.size() > budget) {
+          out += "...";
+          break;
+        }
+        if (!array) {
+          out += json(it.key().substr(0, budget)).dump();
+          out += ": ";
+        }
+        shown_into(out, *it, budget, depth - 1);
+      }
+    out += array ? ']' : '}';
+  } else {
+    out += v.dump();
+  }
+}
+
+/// A JSON value for an error message, shortened (bounded work whatever the value).
 inline std::string shown(const json& v) {
-  std::string s = v.dump();
+  std::string s;
+  shown_into(s, v, 80, 4);
   if (s.size() > 80) s = s.substr(0, 77) + "...";
   return s;
 }
@@ -356,6 +387,7 @@ inline store_spec parse_store(object_reader r) {
   s.reference_length = ref.checked("length", dimension::length, positive, "a reference length > 0");
   ref.finish();
   if (r.has("radius")) s.radius = r.checked("radius", dimension::length, positive, "a radius > 0");
+  if (r.has("length")) s.length = r.checked("length", dimension::length, positive, "a body length > 0");
   if (r.has("geometry"))
     s.geometry = parse_store_geometry(r.child("geometry", "an object {\"body\": [segments], \"fins\": [fin sets]}"));
   r.finish();
@@ -411,6 +443,21 @@ inline flight_spec parse_flight(object_reader r) {
   f.sideslip = r.checked("sideslip", dimension::angle, below_90, "|beta| < 90 deg", 0.0);
   f.flight_path_angle = r.checked("flight_path_angle", dimension::angle, below_90, "|gamma| < 90 deg", 0.0);
   if (r.has("gravity")) f.gravity = r.checked("gravity", dimension::acceleration, non_negative, "g >= 0");
+  // The speed of sound, given or implied (a = V/M), must be one of air: 150-400 m/s covers
+  // 56-400 K (the 1976 atmosphere spans 187-1000 K only above 86 km, outside the altitude range).
+  constexpr double a_low = 150.0, a_high = 400.0;
+  if (f.input == freestream_input::density_speed_of_sound_airspeed && !(f.speed_of_sound >= a_low && f.speed_of_sound <= a_high))
+    throw invalid_input(r.key_path("speed_of_sound"), si_text(f.speed_of_sound, dimension::velocity),
+                        "a speed of sound of air, 150-400 m/s");
+  if (f.input == freestream_input::density_airspeed_mach) {
+    const double a_implied = f.airspeed / f.mach;
+    if (!(a_implied >= a_low && a_implied <= a_high))
+      throw invalid_input(r.key_path("mach"),
+                          "airspeed / mach = " + si_text(f.airspeed, dimension::velocity) + " / " +
+                              storesep::detail::to_text(f.mach) + " = " + si_text(a_implied, dimension::velocity),
+                          "an implied speed of sound a = V/M of air, 150-400 m/s",
+                          "check the units of flight.airspeed and the Mach number");
+  }
   r.finish();
   return f;
 }
@@ -466,6 +513,14 @@ inline piston_spec parse_piston(object_reader p, std::size_t index) {
                                 p.context().units);
     if (s.direction_B[0] == 0 && s.direction_B[1] == 0 && s.direction_B[2] == 0)
       throw invalid_input(p.key_path("direction"), "[0, 0, 0]", "a non-zero vector (the line of action, body axes)");
+    // The cant_angle form's rule (|cant| < 90 deg): a piston pushes the store down, away from
+    // the pylon, so its line of action has a positive body-z component.
+    if (!(s.direction_B[2] > 0.0))
+      throw invalid_input(p.key_path("direction"), "[" + storesep::detail::to_text(s.direction_B[0]) + ", " +
+                                                       storesep::detail::to_text(s.direction_B[1]) + ", " +
+                                                       storesep::detail::to_text(s.direction_B[2]) + "]",
+                          "a line of action with a positive body-z component (a piston pushes the store down, "
+                          "away from the pylon; body z is down at carriage)");
   } else {
     const double k = p.checked("cant_angle", dimension::angle, [](double v) { return std::abs(v) < 0.5 * 3.14159265358979; },
                                "|cant angle| < 90 deg (a piston pushes the store down)", 0.0);
@@ -1003,6 +1058,57 @@ inline void check_step_sizes(const controller_spec& k, const termination_spec& t
                         "a time tolerance shorter than termination.end_time = " + seconds(t.end_time));
 }
 
+
+/// The body-fixed points of the case against the store's shape: the CG and every piston's
+/// station within the body's length (store.geometry's, else store.length when given), and each
+/// piston's point within 1.25 maximum radii of the axis (a lug stands a little proud of the
+/// skin); the initial-separation offset must not move the store up into the pylon (Pylon z is
+/// down; the store touches the pylon at carriage). The offset against the aircraft's surfaces is
+/// checked at build time (build.hpp), where the aircraft is made.
+inline void check_body_points(const case_spec& c) {
+  std::optional<double> L = c.store.length;
+  std::optional<double> r_max = c.store.radius;
+  std::string length_key = "store.length";
+  if (c.store.geometry) {
+    double l = 0, r = 0;
+    for (const profile_segment_spec& seg : c.store.geometry->body) {
+      l += seg.length;
+      if (seg.shape != profile_shape::cylinder) r = std::max(r, seg.radius);
+    }
+    if (c.store.length && std::abs(*c.store.length - l) > 1e-3 * l)
+      throw invalid_input("store.length", si_text(*c.store.length, dimension::length),
+                          "the length of store.geometry.body, " + si_text(l, dimension::length));
+    L = l;
+    length_key = "store.geometry.body";
+    if (r > 0) r_max = std::max(r_max.value_or(0.0), r);
+  }
+  auto station_ok = [&](double x, const std::string& key, bool strictly) {
+    const bool inside = strictly ? x > 0.0 : x >= 0.0;
+    if (!inside || (L && (strictly ? !(x < *L) : !(x <= *L))))
+      throw invalid_input(key, si_text(x, dimension::length),
+                          L ? "a station on the store, in [0, " + si_text(*L, dimension::length) + "] aft of the nose (" +
+                                  length_key + ")"
+                            : std::string("a station aft of the nose (>= 0)"));
+  };
+  station_ok(c.store.cg_from_nose, "store.cg_from_nose", true);
+  for (std::size_t i = 0; i < c.ejector.pistons.size(); ++i) {
+    const piston_spec& p = c.ejector.pistons[i];
+    const std::string at = "ejector.pistons[" + std::to_string(i) + "]";
+    station_ok(p.station, at + ".station", false);
+    const double d = std::hypot(p.height_above_axis, p.lateral);
+    if (r_max && d > 1.25 * *r_max)
+      throw invalid_input(at + ".height_above_axis",
+                          si_text(d, dimension::length) + " from the store axis (height " +
+                              si_text(p.height_above_axis, dimension::length) + ", lateral " +
+                              si_text(p.lateral, dimension::length) + ")",
+                          "a point on the store's skin: within 1.25 x its radius " + si_text(*r_max, dimension::length) +
+                              " of the axis");
+  }
+  if (c.ejector.model == ejector_kind::initial_separation && c.ejector.offset[2] < 0.0)
+    throw invalid_input("ejector.offset[2]", si_text(c.ejector.offset[2], dimension::length),
+                        "an offset >= 0 along Pylon z (down): a negative one starts the store inside the pylon");
+}
+
 }  // namespace detail
 
 /// A case from its JSON document. `base_dir` is where relative CSV paths start; `default_name`
@@ -1046,6 +1152,7 @@ inline case_spec parse_case(const json& doc, const std::filesystem::path& base_d
   }
   r.finish();
   detail::check_step_sizes(c.step_controller, c.termination);
+  detail::check_body_points(c);
 
   // The integrator and the controller must go together (simulator/policies.hpp mandates).
   const integrator_name& i = *find_integrator(c.integrator.name);
@@ -1084,31 +1191,144 @@ inline case_spec parse_case(const json& doc, const std::filesystem::path& base_d
   return c;
 }
 
-/// Reads and parses a case file.
-/// @throws invalid_input naming the file for unreadable or malformed JSON (with nlohmann's line
-///         and column), else naming the key path of the first bad field.
-inline case_spec parse_case_file(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw invalid_input("case file", "\"" + file.string() + "\"", "an existing, readable JSON file");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw invalid_input("case file", "\"" + file.string() + "\" (malformed JSON)", "valid JSON", e.what());
+/// Limits on a case document, checked while it is read (before the tree is built deeper):
+/// nlohmann's destructor, `dump` and this reader recurse, so depth is bounded up front.
+inline constexpr std::size_t max_case_file_bytes = std::size_t{64} << 20;  ///< 64 MiB
+inline constexpr int max_json_depth = 64;                                   ///< nested arrays/objects
+inline constexpr std::size_t max_json_string = std::size_t{1} << 20;       ///< 1 MiB per string or key
+
+namespace detail {
+
+/// Where the reader is in the document, as a key path ("store.inertia.Ixx", "aero.t[3]").
+class json_position {
+ public:
+  /// The path of the element being read now (the current key, or the next array element).
+  std::string here() const {
+    if (frames_.empty()) return "(top level)";
+    const frame& f = frames_.back();
+    if (f.array) return f.path + "[" + std::to_string(f.next_index) + "]";
+    if (f.key.empty()) return f.path.empty() ? "(top level)" : f.path;
+    return f.path.empty() ? f.key : f.path + "." + f.key;
   }
-  return parse_case(doc, file.parent_path(), file.stem().string());
+
+  /// nlohmann's parser callback: duplicate keys, depth and string lengths.
+  bool on_event(int depth, json::parse_event_t event, const json& parsed) {
+    using E = json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+      case E::array_start: {
+        if (depth >= max_json_depth)
+          throw invalid_input(here(), "more than " + std::to_string(max_json_depth) + " nested arrays/objects",
+                              "a case nested at most " + std::to_string(max_json_depth) + " levels deep");
+        std::string path = frames_.empty() ? std::string() : child_path();
+        frames_.push_back(frame{std::move(path), event == E::array_start, 0, {}, {}});
+        break;
+      }
+      case E::object_end:
+      case E::array_end:
+        frames_.pop_back();
+        if (!frames_.empty() && frames_.back().array) ++frames_.back().next_index;
+        break;
+      case E::key: {
+        const std::string& k = parsed.get_ref<const std::string&>();
+        frame& f = frames_.back();
+        f.key = k;
+        check_length(k.size(), "key");
+        if (!f.keys.insert(k).second)
+          throw invalid_input(here(), "the key \"" + k + "\" a second time in this object",
+                              "each key at most once in an object",
+                              "JSON readers differ on repeated keys (this one would keep the last); remove one");
+        break;
+      }
+      case E::value:
+        if (parsed.is_string()) check_length(parsed.get_ref<const std::string&>().size(), "string");
+        if (!frames_.empty() && frames_.back().array) ++frames_.back().next_index;
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct frame {
+    std::string path;
+    bool array = false;
+    std::size_t next_index = 0;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  std::string child_path() const { return here() == "(top level)" ? std::string() : here(); }
+  void check_length(std::size_t n, const char* what) const {
+    if (n > max_json_string)
+      throw invalid_input(here(), "a " + std::string(what) + " of " + std::to_string(n) + " characters",
+                          "at most " + std::to_string(max_json_string) + " characters");
+  }
+  std::vector<frame> frames_;
+};
+
+/// Parses JSON text into a tree under the limits above. `source` names the file or "case text".
+/// @throws invalid_input naming the key path (repeated key, nesting, string length, a number out
+///         of range) or `source` with the line and column (malformed JSON).
+inline json parse_json(const std::string& text, const std::string& source, const std::string& name = {}) {
+  const std::string in = name.empty() ? source : name;
+  if (text.size() > max_case_file_bytes)
+    throw invalid_input(source, std::to_string(text.size()) + " bytes",
+                        "a case of at most " + std::to_string(max_case_file_bytes) + " bytes (64 MiB)");
+  json_position pos;
+  try {
+    return json::parse(text, [&pos](int d, json::parse_event_t e, json& v) { return pos.on_event(d, e, v); });
+  } catch (const json::parse_error& e) {
+    throw invalid_input(source, (name.empty() ? "" : name + ": ") + "malformed JSON at byte " + std::to_string(e.byte) +
+                                    " (in " + pos.here() + ")",
+                        "valid JSON", e.what());
+  } catch (const json::out_of_range& e) {  // 406: a number beyond double's range (1e400)
+    throw invalid_input(pos.here(), "a number out of range in " + in, "a number within double range (|x| < 1.8e308)",
+                        e.what());
+  } catch (const json::exception& e) {
+    throw invalid_input(pos.here(), "unreadable JSON in " + in, "valid JSON", e.what());
+  }
+}
+
+}  // namespace detail
+
+/// Reads and parses a case file.
+/// @throws invalid_input naming the file for a missing, unreadable, non-regular or oversized
+///         file and for malformed JSON (with its byte, line and column), else naming the key
+///         path of the first bad field.
+inline case_spec parse_case_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  const std::string name = "\"" + file.string() + "\"";
+  const auto status = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw invalid_input("case file", name + " (no such file)", "an existing, readable JSON file");
+  if (!std::filesystem::is_regular_file(status))
+    throw invalid_input("case file", name + (std::filesystem::is_directory(status) ? " (a directory)" : " (not a regular file)"),
+                        "an existing, readable JSON file");
+  const auto size = std::filesystem::file_size(file, ec);
+  if (!ec && size > max_case_file_bytes)
+    throw invalid_input("case file", name + " (" + std::to_string(size) + " bytes)",
+                        "a case file of at most " + std::to_string(max_case_file_bytes) + " bytes (64 MiB)");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw invalid_input("case file", name, "an existing, readable JSON file");
+  std::string text(static_cast<std::size_t>(ec ? 0 : size), '\0');
+  if (!ec && !in.read(text.data(), static_cast<std::streamsize>(text.size())))
+    throw invalid_input("case file", name + " (read error)", "an existing, readable JSON file");
+  const json doc = detail::parse_json(text, "case file", name);
+  try {
+    return parse_case(doc, file.parent_path(), file.stem().string());
+  } catch (const json::exception& e) {  // a reader path that met an unexpected JSON type
+    throw invalid_input("case file", name, "a case readable by this reader", e.what());
+  }
 }
 
 /// Parses case text (tests, tools); relative CSV paths start at `base_dir`.
 inline case_spec parse_case_text(const std::string& text, const std::filesystem::path& base_dir = ".",
                                  const std::string& default_name = "case") {
-  json doc;
+  const json doc = detail::parse_json(text, "case text");
   try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw invalid_input("case text", "malformed JSON", "valid JSON", e.what());
+    return parse_case(doc, base_dir, default_name);
+  } catch (const json::exception& e) {
+    throw invalid_input("case text", "unreadable JSON", "a case readable by this reader", e.what());
   }
-  return parse_case(doc, base_dir, default_name);
 }
 
 }  // namespace storesep::io::case_file

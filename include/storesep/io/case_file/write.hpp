@@ -267,6 +267,7 @@ inline nlohmann::json to_json(const case_spec& c) {
   if (c.store.mathematical_body) store["mathematical_body"] = true;
   store["reference"] = json_t{{"area", c.store.reference_area}, {"length", c.store.reference_length}};
   if (c.store.radius) store["radius"] = *c.store.radius;
+  if (c.store.length) store["length"] = *c.store.length;
   if (c.store.geometry) store["geometry"] = detail::store_geometry_json(*c.store.geometry);
   j["store"] = store;
 
