@@ -172,8 +172,9 @@ inline any_ejector<double> build_ejector(const ejector_spec& e) {
         {".offset_P", ".offset"},  {".velocity_P", ".velocity"},   {".angular_velocity_B", ".angular_velocity"},
         {".curve", ".force_curve"}};
     static const std::vector<rename> points = {{"].argument", "][0]"}, {"].force", "][1]"}};
-    static const std::vector<rename> rows = {{"].t", "][0]"},   {"].x", "][1]"},     {"].y", "][2]"}, {"].z", "][3]"},
-                                             {"].psi", "][4]"}, {"].theta", "][5]"}, {"].phi", "][6]"}};
+    // ("].theta" before "].t": the first match wins)
+    static const std::vector<rename> rows = {{"].psi", "][4]"}, {"].theta", "][5]"}, {"].phi", "][6]"}, {"].t", "][0]"},
+                                             {"].x", "][1]"},   {"].y", "][2]"},     {"].z", "][3]"}};
     const std::string& lib_field = err.field();
     const std::vector<rename>& renames = lib_field.find(".points[") != std::string::npos  ? points
                                          : lib_field.find(".table[") != std::string::npos ? rows

@@ -60,14 +60,14 @@ inline void shown_into(std::string& out, const json& v, std::size_t budget, int 
     if (depth <= 0 && !v.empty()) out += "...";
     else
       for (auto it = v.begin(); it != v.end(); ++it) {
-        if (it != v.begin()) out += ", ";
+        if (it != v.begin()) out += ',';  // dump()'s compact form
         if (out.size() > budget) {
           out += "...";
           break;
         }
         if (!array) {
           out += json(it.key().substr(0, budget)).dump();
-          out += ": ";
+          out += ':';
         }
         shown_into(out, *it, budget, depth - 1);
       }
