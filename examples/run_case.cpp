@@ -3,16 +3,27 @@
 // Usage: storesep_run <case.json> [--out DIR] [--quiet] [--plots]
 //
 // Reads and checks the whole case first (a bad or missing field: the key path and what was
-// expected, exit code 2, nothing run or written), says what it runs (plainly when the aero model
-// is "none"), runs it with the compiled integrator x controller pair the case names, with a
-// progress line on stderr for long runs, and writes to DIR (default: the case's
-// output.directory, relative to the working directory):
+// expected, exit code 2, nothing run or written), checks that the output location can be
+// written (exit code 2 with the path, before the run), says what it runs (plainly when the aero
+// model is "none"), runs it with the compiled integrator x controller pair the case names, with
+// a progress line on stderr for long runs, and writes to DIR (default: the case's
+// output.directory, relative to the working directory and below it; a case's name never makes
+// path components; --out DIR may be anywhere):
 //   trajectory.csv      t,x,y,z,phi,theta,psi,u,v,w,p,q,r (io/output/trajectory_csv.hpp)
 //   loads.csv           coefficients, aero / ejector / gravity / total forces and moments
 //   summary.json        status, events (name, t), final state, counts, failure if any
 //   case_resolved.json  the case as read, in SI
-// Exit codes: 0 done, 1 the run failed numerically (files written, marked partial), 2 bad input,
-// 3 internal error. --plots runs scripts/plot.sh on DIR afterwards (as output.plots does).
+// The files are written into DIR.tmp-<pid> beside DIR as the run goes, then moved into DIR
+// (the earlier run's files of these names, and plot.sh's PNGs, removed; summary.json last; see
+// io/output/output_directory.hpp), so DIR never mixes two runs.
+// Budgets: termination.max_steps accepted steps, output.max_bytes bytes of CSV.
+// SIGINT / SIGTERM: the run stops at the next step and its files are written, marked
+// "interrupted" (a second signal ends the program at once, DIR untouched).
+// Exit codes: 0 done; 1 the run did not finish (numerical failure, out of memory, the step or
+// output budget: files written, marked partial; or the output could not be written: nothing
+// published); 2 bad input or an output location that cannot be written; 3 internal error;
+// 130 interrupted by SIGINT or SIGTERM (files written, marked partial).
+// --plots runs scripts/plot.sh on DIR afterwards (as output.plots does).
 
 #include <iostream>
 #include <string>

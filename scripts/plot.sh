@@ -2,8 +2,8 @@
 # Plots a storesep_run output directory with gnuplot (pngcairo): trajectory.png (x, y, z,
 # phi, theta, psi against t), velocities.png (u, v, w, p, q, r) and loads.png (coefficients,
 # forces and moments), with the located events (piston cut-offs) as dashed lines. Titles say
-# when the run had no aerodynamic loads, failed, or ran outside the aero model's validity
-# (summary.json "warnings").
+# when the run had no aerodynamic loads, failed or stopped early (interrupted, a budget), or
+# ran outside the aero model's validity (summary.json "warnings").
 # Usage: scripts/plot.sh <output directory>
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -30,7 +30,12 @@ if [ -f "$dir/summary.json" ]; then
     mcrit="$(sed -n 's/^  "critical_mach_estimate": \(.*\),$/\1/p' "$dir/summary.json" | awk '{printf "%.3f", $1}')"
     title="$title - OUTSIDE THE VALIDITY OF THE METHOD (M above the estimated critical Mach${mcrit:+ $mcrit})"
   fi
-  grep -q '"partial_output": true' "$dir/summary.json" && title="$title - PARTIAL: THE RUN FAILED"
+  if grep -q '"partial_output": true' "$dir/summary.json"; then
+    case "$status" in
+      failed*) title="$title - PARTIAL: THE RUN FAILED" ;;
+      *) title="$title - PARTIAL: THE RUN STOPPED EARLY" ;;  # interrupted, a step or output budget
+    esac
+  fi
 fi
 vars="dir='$dir'; len='$len'; vel='$vel'; force='$force'; moment='$moment'; ev='$events'; title='$title'"
 # (gnuplot warns about the flat panels of a planar motion: "empty y range"; not worth showing)

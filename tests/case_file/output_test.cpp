@@ -1,12 +1,18 @@
 // The output conventions: trajectory rows in the reporting axes of reports 000 and 004 (x aft,
 // y starboard, z down), Euler angles in degrees, body-axis velocities (report 003 B.4), unit
-// conversion; and the throttled progress line.
+// conversion; the throttled progress line; case text in CSV comments; where the output may go.
 
 #include <catch2/catch.hpp>
 
+#include <fstream>
+#include <regex>
+#include <set>
 #include <sstream>
 
+#include "case_fixtures.hpp"
 #include "storesep/analysis/euler_angles.hpp"
+#include "storesep/io/output/csv_comments.hpp"
+#include "storesep/io/output/output_directory.hpp"
 #include "storesep/io/output/progress_line.hpp"
 #include "storesep/io/output/trajectory_csv.hpp"
 
@@ -77,4 +83,53 @@ TEST_CASE("The progress line is silent for short runs and throttled for long one
   CHECK(t.due());
   t.update(0.5, 10);
   CHECK_FALSE(t.due());
+}
+
+TEST_CASE("Text for a CSV comment line stays on one line, control characters escaped reversibly",
+          "[case_file][output]") {
+  CHECK(comment_safe("store release, M 0.95") == "store release, M 0.95");
+  CHECK(comment_safe("a\nb\r\tc") == "a\\nb\\r\\tc");
+  CHECK(comment_safe(std::string("x\x1b[2Jy\x7f") + '\0') == "x\\x1b[2Jy\\x7f\\x00");
+  CHECK(comment_safe("C:\\n") == "C:\\\\n");  // a backslash is doubled, so "\\n" is not a newline
+  CHECK(comment_safe("\xc3\xa9t\xc3\xa9") == "\xc3\xa9t\xc3\xa9");  // UTF-8 is kept
+}
+
+TEST_CASE("A case's output directory stays below the working directory, and its name is one path component",
+          "[case_file][output]") {
+  CHECK(case_output_directory("flagship", "out/flagship") == std::filesystem::path("out/flagship"));
+  CHECK(case_output_directory("flagship", "results/run 1") == std::filesystem::path("results/run 1"));
+  CHECK(case_output_directory("a/b", "out/elsewhere") == std::filesystem::path("out/elsewhere"));  // name unused
+  for (const char* name : {"../x", "a/b", "a\\b", "..", ".", "a\nb"}) {
+    INFO(name);
+    const invalid_input e = test::thrown_by([&] { (void)case_output_directory(name, std::string("out/") + name); });
+    CHECK(e.field() == "name");
+    CHECK(e.value().find('\n') == std::string::npos);
+  }
+  for (const char* dir : {"/tmp/x", "../x", "out/../../x", ".", "./", "out/\x01"}) {
+    INFO(dir);
+    const invalid_input e = test::thrown_by([&] { (void)case_output_directory("n", dir); });
+    CHECK(e.field() == "output.directory");
+    CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("--out"));
+  }
+}
+
+TEST_CASE("The runner removes from an output directory exactly the PNG files the plot scripts write there",
+          "[case_file][output]") {
+  // scripts/plot.sh runs examples/plots/trajectory.gp and loads.gp: `set output dir . "/X.png"`.
+  const std::filesystem::path plots = std::filesystem::path(STORESEP_TEST_DATA_DIR).parent_path() / "plots";
+  std::set<std::string> written;
+  for (const char* gp : {"trajectory.gp", "loads.gp"}) {
+    std::ifstream in(plots / gp);
+    REQUIRE(in);
+    const std::regex output_line(R"re(^set output dir \. "/([A-Za-z_]+\.png)")re");
+    for (std::string l; std::getline(in, l);) {
+      std::smatch m;
+      if (std::regex_search(l, m, output_line)) written.insert(m[1]);
+    }
+  }
+  std::set<std::string> removed;
+  for (const char* n : runner_file_names)
+    if (std::string(n).ends_with(".png")) removed.insert(n);
+  CHECK(written == std::set<std::string>{"trajectory.png", "velocities.png", "loads.png"});
+  CHECK(removed == written);
 }

@@ -10,8 +10,7 @@
 #include <sstream>
 #include <vector>
 
-#include "case_fixtures.hpp"
-#include "storesep/io/output/run_case.hpp"
+#include "runner_fixtures.hpp"
 
 namespace {
 using namespace storesep;
@@ -19,37 +18,10 @@ using namespace storesep::io;
 using nlohmann::json;
 using Catch::Matchers::Contains;
 
-const case_file::policy_registry& rk4_fixed_registry() {
-  static const case_file::policy_registry reg = [] {
-    case_file::policy_registry r;
-    case_file::add_legal_pairs(
-        r, std::tuple{case_file::named_integrator<integrators::classic_rk4<double>>{"classic_rk4"}},
-        std::tuple{case_file::named_controller<stepping::fixed_step<double>>{case_file::controller_kind::fixed}});
-    return r;
-  }();
-  return reg;
-}
+using test::lines_of;
 
-struct run_outcome {
-  int code;
-  std::string out, err;
-};
-
-run_outcome run(const std::filesystem::path& file, const std::filesystem::path& out_dir) {
-  output::run_request req;
-  req.case_file = file;
-  req.out_dir = out_dir;
-  req.quiet = true;
-  std::ostringstream out, err;
-  const int code = output::run_case(req, rk4_fixed_registry(), out, err);
-  return {code, out.str(), err.str()};
-}
-
-std::vector<std::string> lines_of(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::vector<std::string> v;
-  for (std::string l; std::getline(in, l);) v.push_back(l);
-  return v;
+test::run_outcome run(const std::filesystem::path& file, const std::filesystem::path& out_dir) {
+  return test::run_in_process(file, out_dir);
 }
 }  // namespace
 
@@ -74,7 +46,7 @@ TEST_CASE("A bad case is reported with its key path and nothing is written", "[c
     json c = test::valid_case();
     f.apply(c);
     const auto file = dir.write("bad.json", c.dump(2));
-    const run_outcome r = run(file, out);
+    const test::run_outcome r = run(file, out);
     CHECK(r.code == output::bad_input);
     CHECK_THAT(r.err, Contains(f.key) && Contains("nothing was run and nothing was written"));
     CHECK_FALSE(std::filesystem::exists(out));
@@ -86,7 +58,7 @@ TEST_CASE("The flagship run writes its files with machine-readable headers, the 
           "[case_file][runner]") {
   test::temp_dir dir;
   const std::filesystem::path out = dir.path() / "flagship";
-  const run_outcome r = run(std::filesystem::path(STORESEP_TEST_DATA_DIR) / "generic_store_release.json", out);
+  const test::run_outcome r = run(std::filesystem::path(STORESEP_TEST_DATA_DIR) / "generic_store_release.json", out);
   INFO(r.out << r.err);
   REQUIRE(r.code == output::ok);
   CHECK_THAT(r.err, Contains("WARNING: M 0.95 exceeds the configuration's estimated critical Mach"));
@@ -151,7 +123,7 @@ TEST_CASE("A run that fails writes its files marked partial, with the failure in
   c["aero"] = {{"model", "coefficient_history"}, {"t", {0, 0.05}}, {"Cm", {0.1, 0.1}}, {"out_of_range", "error"}};
   const auto file = dir.write("fails.json", c.dump(2));
   const std::filesystem::path out = dir.path() / "fails";
-  const run_outcome r = run(file, out);
+  const test::run_outcome r = run(file, out);
   CHECK(r.code == output::run_failed);
   CHECK_THAT(r.err, Contains("FAILED"));
   json s;

@@ -7,9 +7,15 @@
 /// Decimation: a sample is recorded every `every_n_steps` accepted steps, and no closer than
 /// `min_interval` seconds to the previous one; the initial state, every step that ends on an
 /// event, and the last step are always recorded. Memory is reserved up front (`capacity`).
+///
+/// Streaming: with a sink (`stream_to`) each sample is handed to it and not kept, so a long
+/// run's memory does not grow with its length; `last()` and `count()` still tell the last
+/// sample and how many there were (the case runner writes its CSV rows this way).
 
 #include <cstddef>
+#include <functional>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "storesep/analysis/euler_angles.hpp"
@@ -49,9 +55,14 @@ class recorder {
     records_.reserve(capacity);
   }
 
+  using sink_type = std::function<void(const trajectory_record&)>;
+
+  /// From now on, samples go to `sink` instead of `records()`.
+  void stream_to(sink_type sink) { sink_ = std::move(sink); }
+
   bool wants(std::size_t step, double t) const {
-    if (step == 0 || records_.empty()) return true;
-    return step % every_ == 0 && t - records_.back().t >= min_interval_;
+    if (step == 0 || !last_) return true;
+    return step % every_ == 0 && t - last_->t >= min_interval_;
   }
 
   void operator()(const step_sample<Scalar>& s) {
@@ -85,11 +96,23 @@ class recorder {
       r.beta = value_of(b.airflow.beta);
       r.mach = value_of(b.airflow.mach);
     }
-    records_.push_back(r);
+    if (sink_) sink_(r);  // may throw (a failed write): the sample then does not count
+    else records_.push_back(r);
+    ++count_;
+    last_ = std::move(r);
   }
 
+  /// The samples kept (none when streaming).
   const std::vector<trajectory_record>& records() const { return records_; }
-  void clear() { records_.clear(); }
+  /// The last sample recorded (kept or streamed), if any.
+  const std::optional<trajectory_record>& last() const { return last_; }
+  /// How many samples were recorded (kept or streamed).
+  std::size_t count() const { return count_; }
+  void clear() {
+    records_.clear();
+    last_.reset();
+    count_ = 0;
+  }
 
  private:
   static Eigen::Vector3d to_double(const vec3<Scalar>& v) {
@@ -98,6 +121,9 @@ class recorder {
   std::size_t every_;
   double min_interval_;
   std::vector<trajectory_record> records_;
+  std::optional<trajectory_record> last_;
+  std::size_t count_ = 0;
+  sink_type sink_;
 };
 
 }  // namespace storesep

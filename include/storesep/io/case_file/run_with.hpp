@@ -27,21 +27,29 @@
 
 namespace storesep::io::case_file {
 
-/// What a run reports to, besides its result: a recorder and a progress line, each optional.
+/// What a run reports to, besides its result: a recorder and a progress line, each optional;
+/// and a termination callback, asked once per accepted step (and at the initial state): when
+/// it returns true the run ends there (status `stopped_by_monitor`), that step recorded. The
+/// case runner stops this way on SIGINT/SIGTERM and at its output budget.
 struct case_observers {
   recorder<double>* record = nullptr;
   output::progress_line* progress = nullptr;
+  std::function<bool()> stop_requested{};
 };
 
 namespace detail {
 
-/// Forwards samples to the recorder (loads included) when there is one.
+/// Forwards samples to the recorder (loads included) when there is one, and ends the run when
+/// the termination callback asks (recording that last step).
 struct recording_observer {
   recorder<double>* r;
+  const std::function<bool()>* stop;
   static constexpr bool needs_loads = true;
-  bool wants(std::size_t step, double t) const { return r != nullptr && r->wants(step, t); }
-  void operator()(const step_sample<double>& s) {
+  bool stop_now() const { return stop != nullptr && *stop && (*stop)(); }
+  bool wants(std::size_t step, double t) const { return (r != nullptr && r->wants(step, t)) || stop_now(); }
+  monitor_verdict operator()(const step_sample<double>& s) {
     if (r) (*r)(s);
+    return stop_now() ? monitor_verdict::stop : monitor_verdict::proceed;
   }
 };
 
@@ -80,7 +88,7 @@ run_result<double> run_case_with(const case_setup& s, case_observers& obs) {
                                         .integrator = make_integrator<Integrator>(s.integrator),
                                         .constraint = s.constraint,
                                         .user_loads = {}});
-  detail::recording_observer rec{obs.record};
+  detail::recording_observer rec{obs.record, &obs.stop_requested};
   detail::progress_observer prog{obs.progress};
   return sim.run(s.carriage, s.options, rec, prog);
 }

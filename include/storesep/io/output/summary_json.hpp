@@ -1,11 +1,15 @@
 #pragma once
 /// @file
 /// The run summary (`summary.json`, schema `storesep-summary/1`): the case, how the run ended
-/// (`status`: a `run_status` name, or "failed"), the policies, the located events (each with
+/// (`status`: a `run_status` name; "interrupted" (SIGINT/SIGTERM), "output_budget_exhausted"
+/// (output.max_bytes), "failed" or "failed: out of memory"), the policies, the located events (each with
 /// `name` and `t` [s], e.g. "aft piston cut-off"), the final state in output units (the
 /// trajectory CSV's columns), step and right-hand-side counts, wall time, the files written,
 /// and for a failed run the failure (reason, time, step, message, last good state) with
-/// `partial_output: true` (the CSV files then end at the last accepted step). `warnings` lists
+/// `partial_output: true` (the CSV files then end at the last accepted step). A run that
+/// stopped early without failing (interrupted, step or output budget) has `partial_output:
+/// true` and `stop_reason` in plain words; `t_final` and `final_state` are where it stopped
+/// (its last step is always recorded). `warnings` lists
 /// validity warnings (a flight Mach number above the configuration's estimated critical Mach,
 /// with `critical_mach_estimate`); empty when there are none.
 
@@ -34,7 +38,9 @@ struct run_failure {
 
 struct run_summary {
   std::string case_name, case_file, description;
-  std::string status;  ///< run_status name, or "failed"
+  std::string status;  ///< run_status name, "interrupted", "output_budget_exhausted", "failed[: out of memory]"
+  bool partial = false;     ///< the run ended before its termination criteria (also when it failed)
+  std::string stop_reason;  ///< why a run that did not fail stopped early, in plain words
   std::string aero_model;
   std::string notice;  ///< a plain warning (aero "none"), empty otherwise
   std::vector<std::string> warnings;     ///< validity warnings (e.g. above the critical Mach)
@@ -82,7 +88,8 @@ inline nlohmann::json to_json(const run_summary& s) {
   j["rejected_steps"] = s.rejected_steps;
   j["rhs_evaluations"] = s.rhs_evaluations;
   j["wall_time_s"] = s.wall_time;
-  j["partial_output"] = s.failure.has_value();
+  j["partial_output"] = s.partial || s.failure.has_value();
+  if (!s.stop_reason.empty()) j["stop_reason"] = s.stop_reason;
   if (s.failure)
     j["failure"] = {{"reason", s.failure->reason},
                     {"t", s.failure->t},
