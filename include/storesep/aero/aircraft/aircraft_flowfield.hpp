@@ -23,6 +23,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -169,49 +170,69 @@ class aircraft_flowfield {
     return out;
   }
 
-  /// Induced drag coefficient from the Trefftz plane, D_i = −(ρ/2) Σ Γ_col w_n Δs over the
-  /// trailing edges of the lifting surfaces (Trefftz-plane drag, e.g. Katz & Plotkin, "Low-Speed Aerodynamics", 2nd ed., ch. 12, in discrete form), with
-  /// w_n the normalwash of all trailing legs (2-D vortices, own, mirrored and image) at each
-  /// column's trailing-edge midpoint.
+  /// Induced drag coefficient from the Trefftz plane: the kinetic energy per unit length of the
+  /// wake's cross-flow (Katz & Plotkin, "Low-Speed Aerodynamics", 2nd ed., §8.3; Munk's
+  /// theorems), for the trailing legs of all horseshoes (own, mirrored and image) spread into a
+  /// continuous sheet:
+  ///  - the legs meeting at one point of the y–z plane (a spanwise node: neighbouring strips,
+  ///    all rows, other surfaces and the other side joined there) are one node vortex g_n;
+  ///  - g_n is spread uniformly over the half-strips attached to the node (node → strip
+  ///    midpoint): on a sheet of strips this is Γ piecewise linear in arc length between strip
+  ///    midpoints and falling linearly to 0 over the last half-strip at a free edge;
+  ///  - D/ρ = −(1/4π) Σ_s Σ_t γ_s γ_t ∫_s∫_t ln|p − q|, γ_s the uniform vorticity of
+  ///    half-strip s (exact inner integral, 4 × 8-point Gauss–Legendre outer; exact self terms).
+  /// Since Σ g_n = 0 (every horseshoe sheds +Γ and −Γ), this is the energy of a zero-net
+  /// vorticity distribution, positive for any circulations (−ln is positive definite on such
+  /// measures), and, on planar wings, bounded below by Munk's elliptic minimum. (The former
+  /// midpoint collocation of 2-D point-vortex normalwash gave e = 1.02–1.07 on non-uniform
+  /// strips, forbidden by Munk's theorem.)
   double induced_drag_coefficient() const {
     const detail::aircraft_singularities& s = *sys_;
     const auto& e = s.horseshoes.elements;
-    struct column {
-      Eigen::Vector2d mid = Eigen::Vector2d::Zero();
-      Eigen::Vector2d normal = Eigen::Vector2d::Zero();
-      double width = 0.0, gamma = 0.0;
-      int last_row = -1;
+    const std::size_t n = static_cast<std::size_t>(e.count);
+    if (n == 0) return 0.0;
+    // ends 2k (A, leg −g_k) and 2k+1 (B, leg +g_k), midpoints 2n + k
+    std::vector<Eigen::Vector2d> pts(3 * n);
+    double extent = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Eigen::Index i = static_cast<Eigen::Index>(k);
+      pts[2 * k] = {e.ay[i], e.az[i]};
+      pts[2 * k + 1] = {e.by[i], e.bz[i]};
+      pts[2 * n + k] = 0.5 * (pts[2 * k] + pts[2 * k + 1]);
+      extent = std::max({extent, pts[2 * k].cwiseAbs().maxCoeff(), pts[2 * k + 1].cwiseAbs().maxCoeff()});
+    }
+    disjoint_sets groups(3 * n);
+    join_coincident(pts, 1e-7 * std::max(extent, 1e-3), groups);
+    std::vector<double> node_strength(3 * n, 0.0), attached_length(3 * n, 0.0);
+    std::map<std::pair<int, int>, double> half;  // (node, midpoint) → length
+    for (std::size_t k = 0; k < n; ++k) {
+      const int mid = groups.find(static_cast<int>(2 * n + k));
+      for (int end = 0; end < 2; ++end) {
+        const int node = groups.find(static_cast<int>(2 * k) + end);
+        node_strength[std::size_t(node)] += end == 1 ? g_horseshoe_[Eigen::Index(k)] : -g_horseshoe_[Eigen::Index(k)];
+        const double L = (pts[std::size_t(mid)] - pts[std::size_t(node)]).norm();
+        if (L > 0.0 && half.emplace(std::pair{node, mid}, L).second) attached_length[std::size_t(node)] += L;
+      }
+    }
+    struct sheet_segment {
+      Eigen::Vector2d a, b;
+      double length, gamma;  // uniform vorticity [m/s]
     };
-    std::vector<column> cols;
-    // one column per (surface, side, column) — panels are stored column by column
-    for (std::size_t j = 0; j < s.panels.size(); ++j) {
-      const lattice_panel& p = s.panels[j];
-      if (p.row == 0) cols.push_back({});
-      column& c = cols.back();
-      c.gamma += gamma_[static_cast<Eigen::Index>(j)];
-      if (p.row > c.last_row) {
-        c.last_row = p.row;
-        c.mid = Eigen::Vector2d(0.5 * (p.bound_a.y() + p.bound_b.y()), 0.5 * (p.bound_a.z() + p.bound_b.z()));
-        c.normal = Eigen::Vector2d(p.normal.y(), p.normal.z()).normalized();
-        c.width = std::hypot(p.bound_b.y() - p.bound_a.y(), p.bound_b.z() - p.bound_a.z());
-      }
+    std::vector<sheet_segment> seg;
+    for (const auto& [key, L] : half) {
+      const double g = node_strength[std::size_t(key.first)];
+      if (g == 0.0) continue;
+      seg.push_back({pts[std::size_t(key.first)], pts[std::size_t(key.second)], L, g / attached_length[std::size_t(key.first)]});
     }
-    double sum = 0.0;
-    for (const column& c : cols) {
-      Eigen::Vector2d w = Eigen::Vector2d::Zero();
-      for (Eigen::Index k = 0; k < e.count; ++k) {
-        // leg at B: vorticity along −x with g_k; leg at A: −g_k. v = g/(2π) (r_z, −r_y)/|r|².
-        for (int end = 0; end < 2; ++end) {
-          const double y = end == 0 ? e.by[k] : e.ay[k], z = end == 0 ? e.bz[k] : e.az[k];
-          const double g = end == 0 ? g_horseshoe_[k] : -g_horseshoe_[k];
-          const double ry = c.mid.x() - y, rz = c.mid.y() - z, r2 = ry * ry + rz * rz;
-          if (r2 < 1e-18) continue;
-          w += g / (2.0 * std::numbers::pi * r2) * Eigen::Vector2d(rz, -ry);
-        }
+    double energy = 0.0;  // Σ_s Σ_t γ_s γ_t ∫∫ ln|p − q|
+    for (std::size_t i = 0; i < seg.size(); ++i)
+      for (std::size_t j = i; j < seg.size(); ++j) {
+        const double I = i == j ? seg[i].length * seg[i].length * (std::log(seg[i].length) - 1.5)
+                                : log_double_integral(seg[i].a, seg[i].b, seg[j].a, seg[j].b);
+        energy += (i == j ? 1.0 : 2.0) * seg[i].gamma * seg[j].gamma * I;
       }
-      sum += c.gamma * w.dot(c.normal) * c.width;
-    }
-    return -sum / (V_ * V_ * s.configuration.effective_reference_area());
+    const double drag_over_rho = -energy / (4.0 * std::numbers::pi);
+    return drag_over_rho / (0.5 * V_ * V_ * s.configuration.effective_reference_area());
   }
 
   /// max_i |(u∞ + q(P_i))·n_i| / V∞ over the control points, by direct evaluation of the field
@@ -224,6 +245,39 @@ class aircraft_flowfield {
   }
 
  private:
+  /// ∫₀^L ln|p − (a + τ ê)| dτ for the segment a→b of length L (exact).
+  static double log_segment_integral(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
+    const Eigen::Vector2d d = b - a;
+    const double L = d.norm();
+    const Eigen::Vector2d t = d / L;
+    const Eigen::Vector2d r = p - a;
+    const double xi = r.dot(t), eta = std::abs(r.x() * t.y() - r.y() * t.x());
+    // antiderivative in u = τ − ξ of ½ ln(u² + η²)
+    const auto G = [eta](double u) {
+      const double q = u * u + eta * eta;
+      return (q > 0.0 ? 0.5 * u * std::log(q) : 0.0) - u + eta * std::atan2(u, eta);
+    };
+    return G(L - xi) - G(-xi);
+  }
+  /// ∫_s∫_t ln|p − q| over two segments: the inner integral exact, the outer one by 8-point
+  /// Gauss–Legendre on 4 sub-intervals (the integrand is continuous; its derivative has a log
+  /// singularity only where the segments touch).
+  static double log_double_integral(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                                    const Eigen::Vector2d& d) {
+    static constexpr double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+    static constexpr double w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+    const double L = (b - a).norm();
+    constexpr int parts = 4;
+    double sum = 0.0;
+    for (int m = 0; m < parts; ++m)
+      for (int i = 0; i < 4; ++i)
+        for (double sgn : {-1.0, 1.0}) {
+          const double f = (m + 0.5 * (1.0 + sgn * x[i])) / parts;
+          sum += w[i] * log_segment_integral(c, d, a + f * (b - a));
+        }
+    return sum * L / (2.0 * parts);
+  }
+
   friend class aircraft_model;
   aircraft_flowfield(std::shared_ptr<const detail::aircraft_singularities> sys, double V, double alpha,
                      double beta)

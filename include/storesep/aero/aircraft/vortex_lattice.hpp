@@ -10,8 +10,22 @@
 ///   A_ij = w_i · q_j(P_i),   w_i = (n_x/β, n_y, n_z)_i      (`compressibility.hpp`)
 /// is assembled in the Göthert-stretched frame and depends on the geometry and the Mach number
 /// only: it is LU-factorised once per Mach number; every flight condition (V∞, α, β) is a new
-/// right-hand side. Cores: each horseshoe's rational core radius is `core_fraction` × the
-/// smaller of its panel's stretched chord and span (`detail/singularity_kernels.hpp`).
+/// right-hand side.
+///
+/// Cores (rational, `detail/singularity_kernels.hpp`; relative error (r_c/h)⁴ at distance h):
+///  - trailing legs: one core per spanwise NODE LINE, r_c = core_fraction × the smallest y–z
+///    width of all strips that share the line (both neighbours, every row, every surface and
+///    side whose legs coincide with it: the pylon root on the wing, the two roots of a mirrored
+///    wing). Coincident legs of neighbouring horseshoes then have identical kernels, so their
+///    circulations Γ_k − Γ_{k+1} cancel exactly as for singular filaments. (With a core per
+///    PANEL, a narrow strip's control point sat inside the wide neighbour's core; the
+///    uncancelled difference of the two cores is a velocity ∝ Γ, not ∝ ΔΓ: −7 % lift slope on a
+///    cosine-spaced 16×40 clipped delta, growing with refinement.) A control point is at least
+///    half its strip's width h from any leg, the leg core at most f × that width: the leg's
+///    velocity there is off by (r_c/h)⁴ ≤ (2f)⁴ = 1.6e-3 at f = 0.1 (1.6e-7 at f = 0.01);
+///  - bound segment: core_fraction × the smaller of its panel's stretched chord and span (no
+///    bound segment coincides with another; the nearest control point is half a chord away).
+/// Images of wing horseshoes keep their originals' cores (coincident image legs again share one).
 ///
 /// Wing–fuselage interference by images (report 002, "Wing-Fuselage Interference"): for a
 /// circular fuselage whose axis is parallel to x_A, each wing horseshoe (kind `wing`, both
@@ -23,6 +37,9 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
+#include <limits>
+#include <map>
 #include <vector>
 
 #include "storesep/aero/aircraft/compressibility.hpp"
@@ -42,12 +59,80 @@ struct horseshoe_system {
   Eigen::Index images = 0;    ///< number of image elements (after the panels' own)
 };
 
-/// Core radius of panel p's horseshoe in the stretched frame [m].
-inline double horseshoe_core_radius(const lattice_panel& p, const gothert_frame& frame,
-                                    double core_fraction) {
+/// Core radius of panel p's bound vortex in the stretched frame [m].
+inline double bound_core_radius(const lattice_panel& p, const gothert_frame& frame,
+                                double core_fraction) {
   const Eigen::Vector3d chord = p.chord * p.chord_direction;
   const double stretched_chord = frame.to_stretched(chord).norm();
   return core_fraction * std::min(stretched_chord, p.width);
+}
+
+/// Disjoint sets (union–find) over indices 0..n−1; the representative is the smallest index.
+struct disjoint_sets {
+  std::vector<int> parent;
+  explicit disjoint_sets(std::size_t n) : parent(n) {
+    for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<int>(i);
+  }
+  int find(int i) {
+    while (parent[std::size_t(i)] != i) i = parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
+    return i;
+  }
+  void join(int a, int b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::size_t(std::max(a, b))] = std::min(a, b);
+  }
+};
+
+/// Joins the points of the y–z plane that lie within `tolerance` [m] of each other (sort by y).
+inline void join_coincident(const std::vector<Eigen::Vector2d>& points, double tolerance, disjoint_sets& sets) {
+  std::vector<int> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return points[std::size_t(a)].x() < points[std::size_t(b)].x(); });
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (std::size_t j = i + 1; j < order.size(); ++j) {
+      const Eigen::Vector2d& p = points[std::size_t(order[i])];
+      const Eigen::Vector2d& q = points[std::size_t(order[j])];
+      if (q.x() - p.x() > tolerance) break;
+      if ((q - p).norm() <= tolerance) sets.join(order[i], order[j]);
+    }
+}
+
+/// Trailing-leg core radii [m] of the A and B ends of every panel (see the file comment): one
+/// value per node line, f × the smallest y–z strip width among the strips meeting on the line.
+inline std::vector<Eigen::Vector2d> leg_core_radii(const std::vector<lattice_panel>& panels, double core_fraction) {
+  const std::size_t n = panels.size();
+  // ends 2j (A) and 2j+1 (B): the same node line if same (surface, side, node index) ...
+  std::vector<Eigen::Vector2d> yz(2 * n);
+  std::vector<double> width(n);
+  std::vector<std::array<int, 3>> key(2 * n);
+  double extent = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const lattice_panel& p = panels[j];
+    yz[2 * j] = {p.bound_a.y(), p.bound_a.z()};
+    yz[2 * j + 1] = {p.bound_b.y(), p.bound_b.z()};
+    width[j] = (yz[2 * j + 1] - yz[2 * j]).norm();
+    extent = std::max({extent, yz[2 * j].cwiseAbs().maxCoeff(), yz[2 * j + 1].cwiseAbs().maxCoeff()});
+    const int side = p.mirrored ? 1 : 0;  // mirrored panels run tip → root (A ↔ B)
+    key[2 * j] = {p.surface, side, p.column + side};
+    key[2 * j + 1] = {p.surface, side, p.column + 1 - side};
+  }
+  // ... or if they coincide in the y–z plane (other surfaces, the other side)
+  disjoint_sets lines(2 * n);
+  join_coincident(yz, 1e-7 * std::max(extent, 1e-3), lines);
+  std::map<std::array<int, 3>, int> first_end;
+  for (std::size_t i = 0; i < 2 * n; ++i) {
+    auto [it, fresh] = first_end.emplace(key[i], static_cast<int>(i));
+    if (!fresh) lines.join(it->second, static_cast<int>(i));
+  }
+  std::vector<double> smallest(2 * n, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < 2 * n; ++i) {
+    double& w = smallest[std::size_t(lines.find(static_cast<int>(i)))];
+    w = std::min(w, width[i / 2]);
+  }
+  const auto core = [&](std::size_t i) { return core_fraction * smallest[std::size_t(lines.find(static_cast<int>(i)))]; };
+  std::vector<Eigen::Vector2d> out(n);
+  for (std::size_t j = 0; j < n; ++j) out[j] = Eigen::Vector2d(core(2 * j), core(2 * j + 1));
+  return out;
 }
 
 /// Inverse point of `point` in the circle of radius `a` around the axis through `centre`
@@ -73,8 +158,8 @@ inline horseshoe_system build_horseshoes(const std::vector<lattice_panel>& panel
   struct image_spec {
     int owner;
     Eigen::Vector3d a, b;
-    double core;
   };
+  const std::vector<Eigen::Vector2d> leg_core = leg_core_radii(panels, core_fraction);
   std::vector<image_spec> images;
   if (fuselage != nullptr) {
     for (std::size_t j = 0; j < panels.size(); ++j) {
@@ -86,8 +171,7 @@ inline horseshoe_system build_horseshoes(const std::vector<lattice_panel>& panel
       if (a <= 0.0) continue;
       const Eigen::Vector3d centre = fuselage->nose_A;
       images.push_back({static_cast<int>(j), fuselage_image_point(p.bound_a, centre, a),
-                        fuselage_image_point(p.bound_b, centre, a),
-                        horseshoe_core_radius(p, frame, core_fraction)});
+                        fuselage_image_point(p.bound_b, centre, a)});
     }
   }
   h.images = static_cast<Eigen::Index>(images.size());
@@ -96,15 +180,16 @@ inline horseshoe_system build_horseshoes(const std::vector<lattice_panel>& panel
   h.sign.resize(h.owner.size());
   for (std::size_t j = 0; j < panels.size(); ++j) {
     const lattice_panel& p = panels[j];
-    h.elements.set(static_cast<Eigen::Index>(j), frame.to_stretched(p.bound_a),
-                   frame.to_stretched(p.bound_b), horseshoe_core_radius(p, frame, core_fraction));
+    h.elements.set(static_cast<Eigen::Index>(j), frame.to_stretched(p.bound_a), frame.to_stretched(p.bound_b),
+                   leg_core[j].x(), leg_core[j].y(), bound_core_radius(p, frame, core_fraction));
     h.owner[j] = static_cast<int>(j);
     h.sign[j] = 1.0;
   }
   for (std::size_t i = 0; i < images.size(); ++i) {
     const std::size_t k = panels.size() + i;
-    h.elements.set(static_cast<Eigen::Index>(k), frame.to_stretched(images[i].a),
-                   frame.to_stretched(images[i].b), images[i].core);
+    const std::size_t j = static_cast<std::size_t>(images[i].owner);
+    h.elements.set(static_cast<Eigen::Index>(k), frame.to_stretched(images[i].a), frame.to_stretched(images[i].b),
+                   leg_core[j].x(), leg_core[j].y(), bound_core_radius(panels[j], frame, core_fraction));
     h.owner[k] = images[i].owner;
     h.sign[k] = -1.0;
   }

@@ -20,7 +20,10 @@
 /// filament, a peak Γ 3^{3/4}/(8π r_c) at h = 3^{1/4} r_c, and the singular law outside the core
 /// with the relative error (r_c/h)⁴ — the far-field behaviour of the Vatistas n = 2 core
 /// (Vatistas, Kozel & Mih, Exp. Fluids 11, 1991), without its square root.
-///
+/// Each element has THREE cores: one per trailing leg (A and B) and one for the bound segment,
+/// so that the caller can give coincident legs of neighbouring horseshoes identical cores: their
+/// circulations then cancel exactly, as for singular filaments (`vortex_lattice.hpp`).
+
 /// Line source of length L from A along unit e, strength density m per unit length (volume
 /// flux per length); with ξ₁ = r₁·e, ξ₂ = ξ₁ − L, ρ² = |r₁|² − ξ₁² + δ² (δ a core radius) and
 /// R_k = √(ξ_k² + ρ²) (the integral of point sources along the segment):
@@ -33,6 +36,7 @@
 ///   J₃ = (ξ₁/R₁ − ξ₂/R₂)/ρ²,   J₅ = [s(2s² + 3ρ²)/(3ρ⁴R³)]_{ξ₂}^{ξ₁},   K₅ = (1/R₂³ − 1/R₁³)/3.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <numbers>
 
 namespace storesep::aero::aircraft::detail {
@@ -51,23 +55,27 @@ inline constexpr double tiny_length2 = 1e-24;
 
 /// Horseshoe vortices (unit circulation kernels; strengths are held by the caller).
 struct horseshoe_elements {
-  Eigen::ArrayXd ax, ay, az, bx, by, bz, leg_core4, bound_core4;
+  Eigen::ArrayXd ax, ay, az, bx, by, bz, leg_a_core4, leg_b_core4, bound_core4;
   Eigen::Index count = 0;
 
   void resize(Eigen::Index n) {
     count = n;
     const Eigen::Index m = padded_size(n);
     for (Eigen::ArrayXd* a : {&ax, &ay, &az, &bx, &by, &bz}) a->setZero(m);
-    leg_core4.setOnes(m);
+    leg_a_core4.setOnes(m);
+    leg_b_core4.setOnes(m);
     bound_core4.setOnes(m);
   }
   Eigen::Index padded() const { return ax.size(); }
-  /// Element k: bound vortex from a to b (stretched frame), core radius r_c [m].
-  void set(Eigen::Index k, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double core_radius) {
+  /// Element k: bound vortex from a to b (stretched frame); core radii [m] of the trailing leg
+  /// from a, of the trailing leg from b and of the bound segment.
+  void set(Eigen::Index k, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double leg_a_core,
+           double leg_b_core, double bound_core) {
     ax[k] = a.x(), ay[k] = a.y(), az[k] = a.z();
     bx[k] = b.x(), by[k] = b.y(), bz[k] = b.z();
-    const double rc2 = core_radius * core_radius;
-    leg_core4[k] = rc2 * rc2;
+    leg_a_core4[k] = std::pow(leg_a_core, 4);
+    leg_b_core4[k] = std::pow(leg_b_core, 4);
+    const double rc2 = bound_core * bound_core;
     const double l2 = (b - a).squaredNorm();
     bound_core4[k] = (rc2 * l2) * (rc2 * l2);
   }
@@ -91,9 +99,8 @@ struct horseshoe_elements {
                               r0z * (r1z * inv1 - r2z * inv2);
     const block_array kb = inv_4pi * along * c2 / (c2.square() + block_map(bound_core4.data() + k));
     // trailing legs (vorticity along -x from B, along +x into A)
-    const block_array core4 = block_map(leg_core4.data() + k);
-    const block_array ka = inv_4pi * (1.0 - r1x * inv1) * h1 / (h1.square() + core4);
-    const block_array kB = inv_4pi * (1.0 - r2x * inv2) * h2 / (h2.square() + core4);
+    const block_array ka = inv_4pi * (1.0 - r1x * inv1) * h1 / (h1.square() + block_map(leg_a_core4.data() + k));
+    const block_array kB = inv_4pi * (1.0 - r2x * inv2) * h2 / (h2.square() + block_map(leg_b_core4.data() + k));
     qx = kb * cx;
     qy = kb * cy + kB * r2z - ka * r1z;
     qz = kb * cz - kB * r2y + ka * r1y;
