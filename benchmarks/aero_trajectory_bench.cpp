@@ -1,6 +1,7 @@
 // Issue 4 §6: a whole 0.5 s generic-store release (generic_release.hpp: report 003 Table 1 store
 // and pistons, WL/AD wing + pylon, M 0.95, classic RK4 at Δt = 1 ms) with slender-body store
-// loads in the vortex-lattice flowfield, through the precomputed grid and by direct evaluation;
+// loads in the vortex-lattice flowfield, through the precomputed uniform grid, through the same
+// grid refined along the store's path (flowfield_grid.hpp `refine`) and by direct evaluation;
 // the one-off set-up (lattice assembly and LU factorisation, flowfield, grid build) apart; and,
 // for ratios in the same run, the freestream-only slender-body and the no-aero trajectories.
 // BM_GenericRelease_StepConvergence reports (as counters) the final θ and z at Δt and Δt/4.
@@ -10,6 +11,7 @@
 #include <cmath>
 
 #include "generic_release.hpp"
+#include "storesep/aero/store_path_samples.hpp"
 
 namespace {
 
@@ -29,6 +31,19 @@ std::shared_ptr<const aircraft_flowfield> direct_field() {
 }
 std::shared_ptr<const grid_t> grid_field() {
   static const auto g = std::make_shared<const grid_t>(rel::grid(*direct_field()));
+  return g;
+}
+
+/// The uniform grid refined at the store's load points along the path to 1 % of V∞
+/// (what the case runner does for `aero.flowfield.path_tolerance` 1 %, build_slender_body.hpp).
+grid_t refine_for_path(grid_t g) {
+  const auto probe = rel::store_aero(std::make_shared<const aero::uniform_flowfield>(rel::flight().airspeed));
+  (void)aero::refine_along_path(g, probe, aero::generic_store_cg_station, rel::carriage(),
+                                aero::store_path_extent{2.5, 0.5, 0.5}, 400, 0.01 * rel::flight().airspeed, 2000000);
+  return g;
+}
+std::shared_ptr<const grid_t> refined_grid_field() {
+  static const auto g = std::make_shared<const grid_t>(refine_for_path(rel::grid(*direct_field())));
   return g;
 }
 
@@ -85,6 +100,13 @@ void BM_GenericRelease_Trajectory_LatticeGrid(benchmark::State& st) {
 }
 BENCHMARK(BM_GenericRelease_Trajectory_LatticeGrid)->Unit(benchmark::kMillisecond);
 
+void BM_GenericRelease_Trajectory_LatticeRefinedGrid(benchmark::State& st) {
+  auto sim = rel::make_simulator(rel::store_aero(refined_grid_field()));
+  run_trajectory(st, sim);
+  st.counters["grid_nodes"] = static_cast<double>(refined_grid_field()->node_count());
+}
+BENCHMARK(BM_GenericRelease_Trajectory_LatticeRefinedGrid)->Unit(benchmark::kMillisecond);
+
 void BM_GenericRelease_Trajectory_LatticeDirect(benchmark::State& st) {
   auto sim = rel::make_simulator(rel::store_aero(direct_field()));
   run_trajectory(st, sim);
@@ -114,13 +136,17 @@ void BM_GenericRelease_Setup(benchmark::State& st) {
       const grid_t g = rel::grid(rel::aircraft_flowfield(m));
       benchmark::DoNotOptimize(&g);
     }
+    if (st.range(0) == 2) {
+      const grid_t g = refine_for_path(rel::grid(rel::aircraft_flowfield(m)));
+      benchmark::DoNotOptimize(&g);
+    }
     benchmark::DoNotOptimize(&m);
   }
-  st.SetLabel(st.range(0) == 0 ? "lattice + LU" : "lattice + LU + grid");
+  st.SetLabel(st.range(0) == 0 ? "lattice + LU" : st.range(0) == 1 ? "lattice + LU + grid" : "lattice + LU + refined grid");
   st.counters["panels"] = static_cast<double>(model().unknowns());
   st.counters["grid_nodes"] = static_cast<double>(grid_field()->nodes().prod());
 }
-BENCHMARK(BM_GenericRelease_Setup)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GenericRelease_Setup)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 /// Not a timing: the Δt study behind rel::step. Counters: final θ [deg] and z [m] at Δt and at
 /// Δt/4 for the lattice-grid trajectory, their differences, and the grid-vs-direct difference
@@ -163,6 +189,18 @@ void BM_GenericRelease_StepConvergence(benchmark::State& st) {
   st.counters["grid_worst_at_z_A_m"] = e.where.z();  // pylon lower edge at z_A = 0.356 m
   st.counters["grid_worst_at_x_A_m"] = e.where.x();
   st.counters["grid_error_estimate_mps"] = grid_field()->interpolation_error_estimate();
+  // the same for the refined grid
+  auto refined = rel::make_simulator(rel::store_aero(refined_grid_field()), rel::step);
+  const run_result<double> rr = refined.run(x0, o);
+  st.counters["dtheta_refined_vs_direct_deg"] = (rel::final_pitch(rr) - rel::final_pitch(rd)) / deg;
+  st.counters["dz_refined_vs_direct_m"] = rr.state.p_WB_W.z() - rd.state.p_WB_W.z();
+  const auto checked_refined = std::make_shared<const checked_grid>(refined_grid_field());
+  auto check_refined = rel::make_simulator(rel::store_aero(checked_refined), rel::step);
+  (void)check_refined.run(x0, o);
+  const checked_grid::stats& er = checked_refined->errors();
+  st.counters["refined_max_error_on_path_mps"] = er.worst;
+  st.counters["refined_rms_error_on_path_mps"] = std::sqrt(er.sum2 / static_cast<double>(std::max(1L, er.n)));
+  st.counters["refined_grid_nodes"] = static_cast<double>(refined_grid_field()->node_count());
   st.counters["x_range_m"] = hi.x() - lo.x();
   st.counters["y_max_m"] = std::max(-lo.y(), hi.y());
   st.counters["z_max_m"] = hi.z();

@@ -8,7 +8,11 @@
 ///    the store at carriage (`geometry/carriage_clearance.hpp`);
 ///  - once per case: the aircraft model at the flight Mach number (lattice factorised once),
 ///    its flowfield at the flight condition (V∞, aircraft α and β), the precomputed grid around
-///    the store's path when asked (`flowfield_grid.hpp`), and the `slender_body_aero` on it,
+///    the store's path when asked (`flowfield_grid.hpp`), refined until its measured error at
+///    the store's load points over the path poses (`store_path_samples.hpp`) is within
+///    `aero.flowfield.path_tolerance` × V∞ (a warning when `max_nodes` stops it first; the
+///    error is also measured at as many other poses, not used for the refinement, and printed),
+///    and the `slender_body_aero` on it,
 ///    held as `any_aero_model`;
 ///  - the critical-Mach check (`critical_mach.hpp`, Korn + simple sweep with the lattice's section
 ///    lift): above it a warning, carried to the runner's stderr, summary.json and plot titles.
@@ -27,6 +31,7 @@
 #include "storesep/aero/aircraft/flowfield_grid.hpp"
 #include "storesep/aero/flowfield/uniform_flowfield.hpp"
 #include "storesep/aero/slender_body_aero.hpp"
+#include "storesep/aero/store_path_samples.hpp"
 #include "storesep/analysis/euler_angles.hpp"
 #include "storesep/environment/flight_condition.hpp"
 #include "storesep/geometry/carriage_clearance.hpp"
@@ -201,6 +206,10 @@ inline std::optional<std::string> critical_mach_warning(double mach, const aero:
          "Prandtl-Glauert rule) is valid only below it; results are outside its validity";
 }
 
+/// Store poses per round of `refine_along_path` (a pose is ~24 load points; 400 poses sample the
+/// 6-D pose space at about 2.7 points per dimension).
+inline constexpr int path_poses = 400;
+
 /// Builds report 002's model for the case (see the file comment).
 /// @throws invalid_input naming the key path ("store.geometry.…", "aircraft.…", "carriage.cg_A",
 ///         "aero.flowfield.…").
@@ -251,15 +260,46 @@ inline slender_body_build build_slender_body(const case_spec& c, const flight_co
     const aero::aircraft::grid_box box =
         aero::aircraft::store_path_box(carriage.cg_A, length, f.drop_distance, f.lateral_half_width, f.aft_drift, f.margin);
     using grid_t = aero::aircraft::flowfield_grid<aero::aircraft::aircraft_flowfield>;
-    auto grid = std::make_shared<const grid_t>(std::move(field), box, f.spacing);
-    const Eigen::Array3i n = grid->nodes();
-    const double err = grid->interpolation_error_estimate();
-    out.aero = aero::slender_body_aero<double, grid_t>(std::move(g), s.axial_force_coefficient, carriage, grid, o);
+    grid_t grid(std::move(field), box, f.spacing);
+    const std::size_t start_nodes = grid.node_count();
+    // The store's load points over the path (store_path_samples.hpp), from the same geometry.
+    const aero::slender_body_aero<double, aero::uniform_flowfield> probe(g, s.axial_force_coefficient, carriage,
+                                                                         aero::uniform_flowfield(V), o);
+    aero::store_path_extent extent{f.drop_distance, f.lateral_half_width, f.aft_drift};
+    const auto budget = static_cast<std::size_t>(f.max_nodes);
+    if (budget < start_nodes)
+      throw invalid_input("aero.flowfield.max_nodes", storesep::detail::to_text(f.max_nodes),
+                          "at least the uniform starting grid's " + std::to_string(start_nodes) + " nodes",
+                          "raise max_nodes or the spacing");
+    const aero::path_refinement pr = aero::refine_along_path(grid, probe, c.store.cg_from_nose, carriage, extent,
+                                                             path_poses, f.path_tolerance * V, budget);
+    const aero::aircraft::grid_refinement& r = pr.last;
+    const aero::aircraft::grid_error& held_out = pr.held_out;
+    const Eigen::Array3i n = grid.nodes();
+    auto pct = [&](double e) { return detail::fixed_text(100.0 * e / V, 2); };
+    const double worst = std::max(r.error.max, held_out.max);
+    if (!pr.tolerance_met)
+      out.warnings.push_back(
+          "the flowfield grid's error at the store's load points along the path is " + pct(worst) +
+          " % of V, above aero.flowfield.path_tolerance " + detail::fixed_text(100.0 * f.path_tolerance, 2) + " % (" +
+          (r.budget_reached    ? "node budget aero.flowfield.max_nodes " + std::to_string(budget) + " reached"
+           : r.tolerance_met ? "at poses between the refinement's samples, after " + std::to_string(pr.rounds) + " rounds"
+                             : "refinement stopped at the minimum spacing") +
+          "): raise max_nodes, or use flowfield \"vortex_lattice\" (direct evaluation)");
+    out.aero = aero::slender_body_aero<double, grid_t>(std::move(g), s.axial_force_coefficient, carriage,
+                                                       std::make_shared<const grid_t>(std::move(grid)), o);
     out.description = "slender body (report 002) in the vortex-lattice flowfield through a precomputed grid (" +
-                      std::to_string(n.x()) + " x " + std::to_string(n.y()) + " x " + std::to_string(n.z()) +
-                      " nodes, spacing <= " + detail::fixed_text(f.spacing, 3) + " m, interpolation error estimate " +
-                      detail::fixed_text(err, 3) + " m/s = " + detail::fixed_text(100.0 * err / V, 3) + " % of V; " +
-                      lattice + ")";
+                      std::to_string(n.x()) + " x " + std::to_string(n.y()) + " x " + std::to_string(n.z()) + " = " +
+                      std::to_string(n.prod()) + " nodes, refined from " + std::to_string(start_nodes) +
+                      " at spacing " + detail::fixed_text(f.spacing, 3) + " m in " + std::to_string(r.passes) +
+                      " passes, " + std::to_string(pr.rounds) + " rounds; measured error at the store's " +
+                      std::to_string(r.error.points) + " load points over " + std::to_string(pr.steering_poses) +
+                      " path poses: max " + pct(r.error.max) + " %, RMS " + pct(r.error.rms) +
+                      " % of V (the uniform grid: max " + pct(pr.initial.max) + " %, RMS " + pct(pr.initial.rms) +
+                      " %), at " + std::to_string(held_out.points) + " points of " + std::to_string(path_poses) +
+                      " other poses max " + pct(held_out.max) +
+                      " %, RMS " + pct(held_out.rms) + " %; tolerance " + detail::fixed_text(100.0 * f.path_tolerance, 2) +
+                      " % (refined to 80 % of it)" + (r.budget_reached ? ", node budget reached" : "") + "; " + lattice + ")";
   }
   out.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.description += "; set up in " + detail::fixed_text(out.setup_seconds, 3) + " s";

@@ -226,6 +226,10 @@ struct flowfield_spec {
   // grid: node spacing and the box around the store's path (`store_path_box`) [m]
   double spacing = 0.1;
   double drop_distance = 1.0, lateral_half_width = 0.3, aft_drift = 0.5, margin = 0.1;
+  // grid refinement: the measured error at the store's load points along the path at most
+  // path_tolerance × V∞, within max_nodes nodes (flowfield_grid.hpp, store_path_samples.hpp)
+  double path_tolerance = 0.01;
+  double max_nodes = 1.5e6;
   bool operator==(const flowfield_spec&) const = default;
 };
 

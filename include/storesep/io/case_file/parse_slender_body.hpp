@@ -324,6 +324,14 @@ inline void parse_slender_body(object_reader& r, slender_body_spec& s) {
                                         ff.lateral_half_width);
       ff.aft_drift = f.checked("aft_drift", dimension::length, non_negative, "an aft drift >= 0", ff.aft_drift);
       ff.margin = f.checked("margin", dimension::length, non_negative, "a margin >= 0", ff.margin);
+      ff.path_tolerance = f.checked("path_tolerance", dimension::dimensionless,
+                                    [](double v) { return std::isfinite(v) && v >= 1e-5 && v <= 0.5; },
+                                    "the grid's largest allowed error at the store's load points along the path, "
+                                    "as a fraction of V (e.g. 0.01 = 1 %), in [1e-5, 0.5]",
+                                    ff.path_tolerance);
+      ff.max_nodes = f.checked("max_nodes", dimension::dimensionless,
+                               [](double v) { return std::isfinite(v) && v >= 8 && v <= 2e7 && std::floor(v) == v; },
+                               "a whole node budget for the grid's refinement, 8 to 2e7", ff.max_nodes);
     }
     f.finish("for this flowfield model");
   }

@@ -168,6 +168,8 @@ inline void write_slender_body(const slender_body_spec& s, json_t& aero) {
     f["lateral_half_width"] = s.flowfield.lateral_half_width;
     f["aft_drift"] = s.flowfield.aft_drift;
     f["margin"] = s.flowfield.margin;
+    f["path_tolerance"] = s.flowfield.path_tolerance;
+    f["max_nodes"] = s.flowfield.max_nodes;
   }
   aero["flowfield"] = f;
 }

@@ -1,0 +1,92 @@
+// The flagship release (examples/cases/generic_store_release.json) through the refined
+// flowfield grid against direct evaluation of the vortex-lattice field, and the trajectory's
+// sensitivity to the axial-force coefficient CA (the case note's drag build-up).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/io/case_file/run_with.hpp"
+#include "storesep/io/output/run_case.hpp"
+
+namespace {
+using namespace storesep;
+using namespace storesep::io;
+
+const std::filesystem::path flagship = std::filesystem::path(STORESEP_TEST_DATA_DIR) / "generic_store_release.json";
+
+struct end_state {
+  Eigen::Vector3d p_m;
+  euler_321<double> attitude_deg;
+  std::string aero;
+};
+
+/// The flagship at Δt = 1 ms (10× the case's step; RK4's step error at 1 ms is far below the
+/// bounds checked here, report: BM_GenericRelease_StepConvergence) with `edit` applied.
+template <class Edit>
+end_state run_flagship(Edit edit) {
+  case_file::case_spec c = case_file::parse_case_file(flagship);
+  c.step_controller.dt = 1e-3;
+  edit(c);
+  const case_file::case_setup s = case_file::build_case(c);
+  case_file::case_observers none;
+  const run_result<double> r =
+      case_file::run_case_with<integrators::classic_rk4<double>, stepping::fixed_step<double>>(s, none);
+  REQUIRE(r.status == run_status::reached_end_time);
+  return {r.state.p_WB_W, to_degrees(euler_angles(r.state.q_WB)), s.aero_description};
+}
+}  // namespace
+
+TEST_CASE("The flagship trajectory through the refined flowfield grid matches direct evaluation of the lattice field",
+          "[case_file][grid][slow]") {
+  // Direct evaluation is the reference (the grid only interpolates it). The refined grid's error
+  // at the store's load points is at most ~1 % of V (printed in the description); the loads
+  // depend on it smoothly, so over 0.4 s the attitude must agree to 0.1 deg and the CG to 1 mm.
+  const end_state direct = run_flagship([](case_file::case_spec& c) {
+    c.aero.slender_body.flowfield.model = case_file::flowfield_kind::vortex_lattice;
+  });
+  const end_state grid = run_flagship([](case_file::case_spec&) {});
+  // The uniform 0.1 m grid of before (a tolerance it meets without refinement).
+  const end_state uniform = run_flagship([](case_file::case_spec& c) { c.aero.slender_body.flowfield.path_tolerance = 0.5; });
+  auto report = [&](const char* name, const end_state& e) {
+    std::cout << name << ": x y z " << e.p_m.transpose() << " m, psi theta phi " << e.attitude_deg.psi << " "
+              << e.attitude_deg.theta << " " << e.attitude_deg.phi << " deg; minus direct: dp "
+              << (e.p_m - direct.p_m).transpose() * 1e3 << " mm, dpsi dtheta dphi "
+              << e.attitude_deg.psi - direct.attitude_deg.psi << " " << e.attitude_deg.theta - direct.attitude_deg.theta
+              << " " << e.attitude_deg.phi - direct.attitude_deg.phi << " deg\n";
+  };
+  report("direct ", direct);
+  report("refined", grid);
+  report("uniform", uniform);
+  std::cout << grid.aero << "\n";
+  CHECK(std::abs(grid.attitude_deg.theta - direct.attitude_deg.theta) < 0.1);
+  CHECK(std::abs(grid.attitude_deg.psi - direct.attitude_deg.psi) < 0.1);
+  CHECK(std::abs(grid.attitude_deg.phi - direct.attitude_deg.phi) < 0.1);
+  CHECK((grid.p_m - direct.p_m).cwiseAbs().maxCoeff() < 1e-3);
+}
+
+TEST_CASE("The flagship's trajectory responds to CA as the axial force's impulse predicts", "[case_file][grid][slow]") {
+  // x at 0.4 s must move by ΔCA q S t² / (2 m) between two CA values (the axial force along the
+  // body axis, which stays within 10 deg of the flight direction: cos ≥ 0.985; the aircraft's
+  // perturbation of the local dynamic pressure is a few %): within 5 % of that.
+  const case_file::case_spec base = case_file::parse_case_file(flagship);
+  const double CA = base.aero.slender_body.axial_force_coefficient;
+  const double q = 0.5 * base.flight.density * base.flight.airspeed * base.flight.airspeed;
+  const double S = base.store.reference_area, m = base.store.mass, t = 0.4;
+  std::vector<std::pair<double, end_state>> runs;
+  for (double ca : {0.3, 0.5 * CA, CA, 1.5 * CA}) {
+    runs.emplace_back(ca, run_flagship([ca](case_file::case_spec& c) { c.aero.slender_body.axial_force_coefficient = ca; }));
+    const end_state& e = runs.back().second;
+    std::cout << "CA " << ca << ": x " << e.p_m.x() << " m, z " << e.p_m.z() << " m, theta " << e.attitude_deg.theta
+              << " deg, psi " << e.attitude_deg.psi << " deg, phi " << e.attitude_deg.phi << " deg at 0.4 s\n";
+  }
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    const double dCA = runs[i].first - runs[0].first;
+    const double predicted = dCA * q * S * t * t / (2 * m);
+    const double dx = std::abs(runs[i].second.p_m.x() - runs[0].second.p_m.x());
+    INFO("CA " << runs[i].first << " vs 0.3: |dx| " << dx << " m, predicted " << predicted << " m");
+    CHECK(dx == Approx(std::abs(predicted)).epsilon(0.05));
+  }
+}
