@@ -9,6 +9,7 @@ option(STORESEP_BUILD_TESTS      "Build the test suite"                         
 option(STORESEP_BUILD_BENCHMARKS "Build the Google Benchmark binary"            ${PROJECT_IS_TOP_LEVEL})
 option(STORESEP_BUILD_EXAMPLES   "Build the examples (runner, comparisons)"     ${PROJECT_IS_TOP_LEVEL})
 option(STORESEP_SANITIZE         "Build tests and examples with ASan and UBSan" OFF)
+option(STORESEP_BUILD_FUZZ       "Build the libFuzzer case-file target (clang)"  OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)   # header-only parts: Odeint, Math
@@ -56,13 +57,20 @@ endif()
 
 # nlohmann-json: the case-file reader (include/storesep/io/case_file/, optional for library
 # users) needs it; our runner programs and their tests do, so it is required only for those.
-if(STORESEP_BUILD_TESTS OR STORESEP_BUILD_EXAMPLES)
+if(STORESEP_BUILD_TESTS OR STORESEP_BUILD_EXAMPLES OR STORESEP_BUILD_FUZZ)
   find_package(nlohmann_json 3 REQUIRED)
 endif()
 
 if(STORESEP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(STORESEP_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "STORESEP_BUILD_FUZZ needs clang (libFuzzer); got ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with -DCMAKE_CXX_COMPILER=clang++-14 (scripts/fuzz.sh does)")
+  endif()
+  add_subdirectory(tests/fuzz)
 endif()
 if(STORESEP_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -11,6 +11,8 @@ packages=(
   libbenchmark-dev          # Google Benchmark (preinstalled on our machines; checked anyway)
   nlohmann-json3-dev        # case files
   gnuplot-nox               # PNG plots
+  clang-14 libclang-rt-14-dev  # libFuzzer for scripts/fuzz.sh (the case-file fuzz target)
+  python3                   # scripts/validation_report.sh composes its Markdown page
 )
 
 missing=()

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "query_fixture.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/aero/callable_coefficients.hpp"
 #include "storesep/aero/coefficient_history.hpp"
 #include "storesep/aero/constant_coefficients.hpp"
@@ -93,6 +94,11 @@ TEST_CASE("A history sampled every 0.01 s from a smooth Cm(t) replays the functi
   // correction O((ωh)²) = 4 %: allow 5 %.
   const double estimate = k * 0.01 * 0.01 / 12.0 * A * std::abs(std::sin(omega * T) - omega * T);
   INFO("leading-order estimate " << estimate);
+  test::validation_figure("Coefficient histories (report 003 B.4)",
+                          "replayed Cm(t) sampled every 0.01 s: pitch error at 0.5 s", e10, estimate, 0.05 * estimate,
+                          "rad", "derived leading-order interpolation error k h^2/12 A |sin wT - wT| (5 %)");
+  test::validation_figure("Coefficient histories (report 003 B.4)", "pitch error ratio on halving the interval",
+                          e10 / e5, 4.0, 0.6, "", "second order (linear interpolation)");
   CHECK(e10 == Approx(estimate).epsilon(0.05));
   // The error of the trapezoid-like integral of a piecewise-linear interpolant is O(h²):
   // halving the tabulation interval divides it by about 4 (the RK4 error at dt = 1e-4,

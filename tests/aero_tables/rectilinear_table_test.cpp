@@ -9,6 +9,7 @@
 #include <random>
 
 #include "query_fixture.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/aero/tables/rectilinear_table.hpp"
 
 using namespace storesep;
@@ -95,6 +96,20 @@ TEST_CASE("A smooth function is interpolated with an error that falls at second 
   // Second order: halving h divides the error by 4 (the sampled maximum is not exactly at the
   // worst point, hence the band 3.5..4.5).
   INFO("errors " << e8 << " " << e16 << " " << e32);
+  {
+    const char* group = "Table interpolation (report 003 B.4)";
+    const char* src = "exact function; bound (hx^2 max|f_xx| + hy^2 max|f_yy|) / 8";
+    const int cells[] = {8, 16, 32};
+    const double errors[] = {e8, e16, e32};
+    for (int i = 0; i < 3; ++i) {
+      const double hi = 1.0 / cells[i];
+      test::validation_figure(group, "bilinear interpolation error, " + std::to_string(cells[i]) + " cells", errors[i],
+                              0.0, hi * hi * (4.3 + 2.25) / 8.0, "", src,
+                              test::figure_series{"bilinear interpolation error vs spacing", "h", hi});
+    }
+    test::validation_figure(group, "error ratio on halving (8 -> 16 cells)", e8 / e16, 4.0, 0.5, "", "second order");
+    test::validation_figure(group, "error ratio on halving (16 -> 32 cells)", e16 / e32, 4.0, 0.5, "", "second order");
+  }
   CHECK(e8 / e16 == Approx(4.0).margin(0.5));
   CHECK(e16 / e32 == Approx(4.0).margin(0.5));
 }

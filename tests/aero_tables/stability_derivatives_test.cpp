@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "query_fixture.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/aero/stability_derivatives.hpp"
 #include "storesep/analysis/euler_angles.hpp"
 #include "storesep/simulator.hpp"
@@ -116,6 +117,9 @@ TEST_CASE("A statically stable store oscillates in pitch at ω_n = sqrt(−Cmα 
   // RK4 phase error ~ N (ω dt)^5 / 120 per unit amplitude: 1300 (0.005)^5/120 ~ 3e-11; allow
   // 1e-9 θ0. A wrong frequency (e.g. a factor 2 in q∞ S L) would give errors ~ θ0.
   INFO("omega_n " << wn << " rad/s, period " << T << " s, largest deviation " << worst << " rad");
+  test::validation_figure("Stability derivatives (report 003 conventions)",
+                          "pitch oscillation, Cm_alpha -5: largest deviation from theta0 cos(w_n t)", worst, 0.0,
+                          1e-9 * theta0, "rad", "exact solution; RK4 phase-error budget 1e-9 theta0");
   CHECK(h.size() > 1000);
   CHECK(worst <= 1e-9 * theta0);
   CHECK(std::abs(h.back().second - theta0) <= 1e-9 * theta0);  // back after one period
@@ -144,6 +148,9 @@ TEST_CASE("Pitch damping Cmq is applied once: the oscillation decays at σ = −
   // Same RK4 error budget as the undamped case. Counting the damping twice would double σ
   // (here σ T = 0.15): an error of order 0.1 θ0.
   INFO("sigma " << sigma << " 1/s, largest deviation " << worst << " rad");
+  test::validation_figure("Stability derivatives (report 003 conventions)",
+                          "damped pitch oscillation, Cmq -150: largest deviation from the exact decay", worst, 0.0,
+                          1e-9 * theta0, "rad", "exact damped solution; RK4 budget 1e-9 theta0");
   CHECK(sigma * T > 0.1);
   CHECK(worst <= 1e-9 * theta0);
 }

@@ -22,6 +22,7 @@
 #include <unsupported/Eigen/AutoDiff>  // needs Eigen/Core first
 
 #include "support/rigid_body_cases.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/aero/callable_coefficients.hpp"
 #include "storesep/aero/rate_damping.hpp"
 #include "storesep/analysis/euler_angles.hpp"
@@ -159,6 +160,9 @@ void check_sensitivities(const char* name) {
       worst = std::max(worst, std::abs(ad - d1(i)) / tol);
     }
   }
+  test::validation_figure("AutoDiff sensitivities through the simulator",
+                          std::string(name) + ": largest |AD - central difference| / tolerance", worst, 0.0, 1.0, "",
+                          "central differences at 1e-4 and 2e-4 rad/s (tolerance: their difference + round-off)");
   // The sensitivities are not trivially small: a pitch-rate change moves the final pitch.
   CHECK(std::abs(y(0).derivatives()(1)) > 0.05);
   WARN(name << ": d theta(T)/d q0 = " << y(0).derivatives()(1) << " s, d z(T)/d q0 = "

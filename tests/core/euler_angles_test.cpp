@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "support/helpers.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/analysis/euler_angles.hpp"
 #include "storesep/core/so3.hpp"
 
@@ -40,6 +41,7 @@ TEST_CASE("Euler angles round trip through the quaternion over a grid including 
                            1e-9,        25.0,          89.0,         89.99, 90.0 - 1e-6,
                            90.0 - 1e-10, 90.0};
   int unique = 0, singular = 0;
+  double worst_theta = 0.0, worst_rotation = 0.0;  // in eps
   for (double psi_d : psis)
     for (double theta_d : thetas)
       for (double phi_d : phis) {
@@ -58,6 +60,8 @@ TEST_CASE("Euler angles round trip through the quaternion over a grid including 
         // The rotation is reproduced to round-off for every attitude, singular or not: φ is
         // taken from what remains after removing ψ and θ, so it absorbs any error of ψ.
         CHECK(rotation_difference(quaternion_from_euler(e), q) <= 8 * eps);
+        worst_theta = std::max(worst_theta, std::abs(e.theta - theta) / eps);
+        worst_rotation = std::max(worst_rotation, rotation_difference(quaternion_from_euler(e), q) / eps);
 
         const double cos_theta = std::cos(theta);
         if (cos_theta >= 1e-3) {
@@ -79,6 +83,12 @@ TEST_CASE("Euler angles round trip through the quaternion over a grid including 
           }
         }
       }
+  test::validation_figure("Attitude kinematics (report 003 G)",
+                          "Euler 3-2-1 round trip over a grid through +-90 deg pitch: largest theta error / eps",
+                          worst_theta, 0.0, 8.0, "", "exact round trip; 8 eps");
+  test::validation_figure("Attitude kinematics (report 003 G)",
+                          "Euler 3-2-1 round trip: largest rotation difference / eps", worst_rotation, 0.0, 8.0, "",
+                          "exact round trip; 8 eps");
   CHECK(unique > 0);
   CHECK(singular > 0);
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "support/helpers.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/analysis/euler_angles.hpp"
 #include "storesep/ejectors/generic_store_ejector.hpp"
 #include "storesep/simulator.hpp"
@@ -152,6 +153,10 @@ TEST_CASE("The generic store's aft piston cuts off before the forward one and th
   CHECK(c.order[1] == "forward piston cut-off");
   CHECK(c.aft < c.forward);
   // Same magnitude as the report's (a few ms): the pistons dominate aero (report 003 4.3).
+  test::validation_figure("Piston ejectors (report 003 appendices C, E)", "0.33 ft stroke, no aero: aft cut-off time", c.aft, 0.053, 0.005, "s",
+                          "report 003 C.1 (with the measured CTS loads: same magnitude only)");
+  test::validation_figure("Piston ejectors (report 003 appendices C, E)", "0.33 ft stroke, no aero: forward cut-off time", c.forward, 0.056, 0.005, "s",
+                          "report 003 C.1 (with the measured CTS loads: same magnitude only)");
   CHECK(c.aft == Approx(0.053).epsilon(0).margin(0.005));
   CHECK(c.forward == Approx(0.056).epsilon(0).margin(0.005));
   // Nose-up pitch: the store's attitude at the end is a positive rotation about y.
@@ -172,6 +177,11 @@ TEST_CASE("Piston cut-off times agree with an independent pitch-plane solution o
     // tolerance (1e-10 s), so a located time lies in [t*, t* + 1e-10]; RK4's error in the
     // cut-off time at 1e-4 s is below 1e-14 s (it scales as h^4: 7e-13 s at 2e-3 s); the
     // reference's quadrature and bisection, about 1e-14 s. So 2e-10 s (measured: below 1e-10 s).
+    const std::string stroke = test::number_text(stroke_ft) + " ft stroke";
+    test::validation_figure("Piston ejectors (report 003 appendices C, E)", stroke + ": aft cut-off time", c.aft, t_aft, 2e-10, "s",
+                            "independent pitch-plane solution (quadrature + bisection)");
+    test::validation_figure("Piston ejectors (report 003 appendices C, E)", stroke + ": forward cut-off time", c.forward, t_fwd, 2e-10, "s",
+                            "independent pitch-plane solution (quadrature + bisection)");
     CHECK(std::abs(c.aft - t_aft) <= 2e-10);
     CHECK(std::abs(c.forward - t_fwd) <= 2e-10);
   }
@@ -188,6 +198,9 @@ TEST_CASE("A longer stroke (0.40 ft) delays both cut-offs (report 003 appendix C
   CHECK(c40.aft < c40.forward);
   // With a nearly constant acceleration, t ~ sqrt(stroke): the delay ratio is close to
   // sqrt(0.40 / 0.33) = 1.101 (within 2 %, the pitch and the cut-off of the other piston).
+  test::validation_figure("Piston ejectors (report 003 appendices C, E)", "aft cut-off delay ratio, 0.40 / 0.33 ft stroke", c40.aft / c33.aft,
+                          std::sqrt(0.40 / 0.33), 0.02 * std::sqrt(0.40 / 0.33), "",
+                          "t ~ sqrt(stroke) at nearly constant acceleration (2 %)");
   CHECK(c40.aft / c33.aft == Approx(std::sqrt(0.40 / 0.33)).epsilon(0.02));
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "support/helpers.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/core/frames.hpp"
 #include "storesep/core/so3.hpp"
 #include "storesep/environment/aircraft_motion.hpp"
@@ -21,6 +22,8 @@ TEST_CASE("A flight condition from altitude and Mach takes the 1976 standard atm
   CHECK(f.mach() == Approx(0.7).epsilon(1e-15));
   CHECK(f.dynamic_pressure() == Approx(0.5 * air.density * f.airspeed * f.airspeed).epsilon(1e-15));
   // Table I at 3000 m prints rho = 0.90925 kg/m^3 (one unit of the last digit: 1e-5).
+  test::validation_figure("Flight condition (report 003 D.5, report 004)", "density at 3 km", f.density, 0.90925, 1e-5, "kg/m^3",
+                          "1976 standard Table I (last printed digit)");
   CHECK(std::abs(f.density - 0.90925) <= 1e-5);
   CHECK(f.angle_of_attack == 0.0);
   CHECK(f.gravity == units::standard_gravity);
@@ -53,6 +56,13 @@ TEST_CASE("Report 003's freestream (rho 0.0010292 slug/ft^3, V 961.3 ft/s, M 0.9
   // speed of sound there match rho and V/M to the reports' printed digits (0.0010292: 5e-5
   // relative; 961.3: 5e-5 relative).
   const auto f26 = flight_condition<double>::from_altitude_and_mach(feet(26000.0), 0.95);
+  test::validation_figure("Flight condition (report 003 D.5, report 004)", "standard density at 26,000 ft, relative to report 003's rho", f26.density / rho - 1.0,
+                          0.0, 5e-5, "", "report 003 D.5: 0.0010292 slug/ft^3 (printed digits)");
+  test::validation_figure("Flight condition (report 003 D.5, report 004)", "standard a at 26,000 ft times M 0.95, relative to report 003's V", f26.airspeed / V - 1.0,
+                          0.0, 5e-5, "", "report 003 D.5: 961.3 ft/s (printed digits)");
+  test::validation_figure("Flight condition (report 003 D.5, report 004)", "dynamic pressure of report 003's freestream",
+                          f.dynamic_pressure() / (pound_force / (foot * foot)), 475.541, 0.0005, "lbf/ft^2",
+                          "by hand from report 003 D.5");
   CHECK(f26.density == Approx(rho).epsilon(5e-5));
   CHECK(f26.airspeed == Approx(V).epsilon(5e-5));
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "support/helpers.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/environment/standard_atmosphere.hpp"
 
 using namespace storesep;
@@ -53,6 +54,13 @@ TEST_CASE("The standard atmosphere reproduces the 1976 standard's Table I to its
     const auto s = atmosphere::us_standard_1976(row.z_m);
     INFO("Z = " << row.z_m << " m: T " << s.temperature << " K, p " << s.pressure << " Pa, rho "
                 << s.density << " kg/m^3");
+    const std::string z = "Z = " + test::number_text(row.z_m / 1000.0) + " km: ";
+    test::validation_figure("1976 US Standard Atmosphere (NOAA-S/T 76-1562)", z + "temperature", s.temperature, row.temperature_K, row.t_unit, "K",
+                            "Table I (one unit of the last printed digit)");
+    test::validation_figure("1976 US Standard Atmosphere (NOAA-S/T 76-1562)", z + "pressure", s.pressure, row.pressure_Pa, row.p_unit, "Pa",
+                            "Table I (one unit of the last printed digit)");
+    test::validation_figure("1976 US Standard Atmosphere (NOAA-S/T 76-1562)", z + "density", s.density, row.density, row.rho_unit, "kg/m^3",
+                            "Table I (one unit of the last printed digit)");
     CHECK(std::abs(s.temperature - row.temperature_K) <= row.t_unit);
     CHECK(std::abs(s.pressure - row.pressure_Pa) <= row.p_unit);
     CHECK(std::abs(s.density - row.density) <= row.rho_unit);
@@ -73,6 +81,8 @@ TEST_CASE("Speed of sound and viscosity match the 1976 standard's Table III (NOA
   for (const row& r : rows) {
     const auto s = atmosphere::us_standard_1976(r.z_m);
     INFO("Z = " << r.z_m << " m: a " << s.speed_of_sound << " m/s, mu " << s.dynamic_viscosity);
+    test::validation_figure("1976 US Standard Atmosphere (NOAA-S/T 76-1562)", "Z = " + test::number_text(r.z_m / 1000.0) + " km: speed of sound",
+                            s.speed_of_sound, r.a, 1e-3, "m/s", "Table III (last printed digit)");
     CHECK(std::abs(s.speed_of_sound - r.a) <= 1e-3);
     if (r.mu > 0) CHECK(std::abs(s.dynamic_viscosity - r.mu) <= 1e-9);
   }

@@ -1,6 +1,7 @@
 // The dense-output adapter: interpolation order, the step as an upper bound, landing on the
 // end time.
 #include "odeint/odeint_problems.hpp"
+#include "support/validation_figure.hpp"
 
 using namespace storesep;
 using namespace storesep::integrators;
@@ -31,6 +32,9 @@ TEST_CASE("Dense-output states match a fine reference to the interpolant's order
   // far above the reference's ~1e-14, so log2 of their ratio is within 0.2 of 5 (measured 4.93).
   const double e1 = interpolation_error(0.025), e2 = interpolation_error(0.0125);
   INFO("interpolation errors " << e1 << ", " << e2);
+  test::validation_figure("Integrators: convergence order, Boost.Odeint adapters",
+                          "dopri5 dense-output interpolation: observed order of the in-step error", std::log2(e1 / e2),
+                          5.0, 0.2, "", "continuous extension of order 4: in-step error O(h^5)");
   CHECK(std::log2(e1 / e2) == Approx(5.0).margin(0.2));
 }
 

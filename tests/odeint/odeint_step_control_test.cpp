@@ -2,6 +2,7 @@
 // odeint's own controlled steppers under stepping::odeint_step_control, on a torque-free
 // asymmetric body; restart files with an FSAL stepper.
 #include "odeint/odeint_problems.hpp"
+#include "support/validation_figure.hpp"
 
 using namespace storesep;
 using namespace storesep::integrators;
@@ -44,6 +45,10 @@ TEMPLATE_TEST_CASE("error_controlled driving an odeint error stepper meets its t
     const double e = test::distance(r.state, torque_free_reference());
     INFO("tol " << tol << ": error " << e << ", " << r.accepted_steps << " accepted, "
                 << r.rejected_steps << " rejected");
+    test::validation_figure("Error control (Boost.Odeint steppers)",
+                            std::string(std::is_same_v<TestType, odeint_dopri5<double>> ? "dopri5" : "cash_karp54") +
+                                " under error_controlled, tol " + test::number_text(tol) + ": final error",
+                            e, 0.0, error_bound(tol), "", "torque-free reference; bound 10 tol (1 + 8)");
     CHECK(r.t == end_time);
     CHECK(r.rejected_steps > 0);
     CHECK(e <= error_bound(tol));

@@ -2,6 +2,7 @@
 // order of convergence, agreement of odeint's RK4 with our classic_rk4, and the FSAL
 // derivative that is reused only when a step continues from where the last one ended.
 #include "odeint/odeint_problems.hpp"
+#include "support/validation_figure.hpp"
 
 using namespace storesep;
 using namespace storesep::integrators;
@@ -144,6 +145,15 @@ TEMPLATE_TEST_CASE("Fixed-step odeint adapters converge at their design order on
   const double e2 = error_with_steps<TestType>(80, reference, T);
   const double observed = std::log2(e1 / e2);
   INFO("errors " << e1 << ", " << e2 << "; observed order " << observed);
+  const std::string name = std::is_same_v<TestType, odeint_rk4<double>>           ? "odeint runge_kutta4"
+                           : std::is_same_v<TestType, odeint_cash_karp54<double>> ? "odeint cash_karp54"
+                                                                                  : "odeint dopri5";
+  const char* group = "Integrators: convergence order, Boost.Odeint adapters";
+  test::validation_figure(group, name + " error at h = T/40", e1, 0.0, test::not_asserted, "", "fine reference run",
+                          test::figure_series{"error vs step: " + name, "h [s]", T / 40});
+  test::validation_figure(group, name + " error at h = T/80", e2, 0.0, test::not_asserted, "", "fine reference run",
+                          test::figure_series{"error vs step: " + name, "h [s]", T / 80});
+  test::validation_figure(group, name + " observed order", observed, TestType::order, 0.2, "", "design order");
   CHECK(std::abs(observed - TestType::order) <= 0.2);
 }
 

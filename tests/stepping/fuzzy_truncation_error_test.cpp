@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "support/helpers.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/aero/callable_coefficients.hpp"
 #include "storesep/simulator.hpp"
 #include "storesep/stepping/fuzzy_logic_controller.hpp"
@@ -224,6 +225,15 @@ TEST_CASE("Fuzzy-logic time-step control damps out the variations of the truncat
     REQUIRE(c.fuzzy.min_lte > lte_floor);
     REQUIRE(c.fixed.min_lte > lte_floor);
     // The claim: the spread of the truncation error over the run is smaller, by both measures.
+    // (Report: the ratio fuzzy / fixed, which the claim puts below 1.)
+    test::validation_figure("Fuzzy-logic step control (report 000)",
+                            std::string(label) + ": std of log10(LTE), fuzzy / fixed steps of equal cost",
+                            c.fuzzy.std_log10 / c.fixed.std_log10, 0.0, 1.0, "",
+                            "report 000's claim: the fuzzy controller damps the LTE's variations (ratio < 1)");
+    test::validation_figure("Fuzzy-logic step control (report 000)",
+                            std::string(label) + ": max/median LTE, fuzzy / fixed steps of equal cost",
+                            c.fuzzy.max_over_median / c.fixed.max_over_median, 0.0, 1.0, "",
+                            "report 000's claim (ratio < 1)");
     CHECK(c.fuzzy.std_log10 < c.fixed.std_log10);
     CHECK(c.fuzzy.max_over_median < c.fixed.max_over_median);
   }

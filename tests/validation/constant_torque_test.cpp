@@ -33,6 +33,7 @@
 // step must divide the error by 2^p with p the method's order for this problem (6 for
 // Dormand–Prince, see above).
 #include "support/rigid_body_cases.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/aero/constant_coefficients.hpp"
 #include "storesep/integrators/adams_bashforth_moulton.hpp"
 #include "storesep/integrators/sixdof_split.hpp"
@@ -169,6 +170,11 @@ TEMPLATE_TEST_CASE(
       CHECK(r.error.attitude <= tol.attitude);
     }
   }
+  // Bound: 2 N eps θ_T (round_off above), i.e. θ_T = 2 rad times 2 eps per step.
+  test::validation_figure("Constant torque from rest (report 003 B.2)",
+                          std::string(test::integrator_name<TestType>()) + ": largest attitude error / (N eps) over axes and dt",
+                          worst_attitude_in_eps, 0.0, 2.0 * 0.5 * alpha * end_time * end_time, "",
+                          "exact solution, report 003 B.2");
   WARN(test::integrator_name<TestType>() << ": largest attitude error over the axes and steps "
                                          << worst_attitude_in_eps << " N eps (N steps)");
 }
@@ -197,6 +203,21 @@ TEMPLATE_TEST_CASE(
          << " rad at dt = " << h << " s (derived " << bound_coarse << "), " << fine.error.attitude
          << " rad at dt = " << h / 2 << " s (derived " << bound_fine << "); observed order "
          << observed_order);
+    {
+      const std::string name = std::string(test::integrator_name<TestType>()) + ", torque about " + axis_name(axis);
+      const char* group = "Constant torque from rest, flat quaternion (report 003 B.2)";
+      const char* src = "derived leading-order truncation error (test header)";
+      test::validation_figure(group, name + ": attitude error at dt = " + test::number_text(h) + " s",
+                              coarse.error.attitude, bound_coarse, 0.1 * bound_coarse, "rad", src,
+                              test::figure_series{"attitude error vs dt: " + std::string(test::integrator_name<TestType>()),
+                                                  "dt [s]", h});
+      test::validation_figure(group, name + ": attitude error at dt = " + test::number_text(h / 2) + " s",
+                              fine.error.attitude, bound_fine, 0.1 * bound_fine, "rad", src,
+                              test::figure_series{"attitude error vs dt: " + std::string(test::integrator_name<TestType>()),
+                                                  "dt [s]", h / 2});
+      test::validation_figure(group, name + ": observed order", observed_order, traits::order, 0.2, "",
+                              "order of the derived error");
+    }
     CHECK(coarse.error.attitude <= 1.1 * bound_coarse);
     CHECK(fine.error.attitude <= 1.1 * bound_fine);
     CHECK(coarse.error.attitude >= 0.9 * bound_coarse);

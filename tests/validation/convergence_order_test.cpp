@@ -16,6 +16,7 @@
 // Observed order p = log2(e(h)/e(h/2)) at steps in the asymptotic range and with errors above
 // 1e-11.
 #include "support/rigid_body_cases.hpp"
+#include "support/validation_figure.hpp"
 
 using namespace storesep;
 
@@ -104,6 +105,26 @@ TEMPLATE_TEST_CASE(
        << " (position, velocity, attitude, rate errors at the finest step: " << finer.position
        << " m, " << finer.velocity << " m/s, " << finer.attitude << " rad, "
        << finer.angular_velocity << " rad/s)");
+  {
+    const std::string name = test::integrator_name<TestType>();
+    const char* src = "reference run lie_dormand_prince54, h = 1/4096 s";
+    const char* group = "Integrators: convergence order, coupled problem";
+    const std::size_t steps[] = {c::steps, 2 * c::steps, 4 * c::steps};
+    const double errors[] = {coarse.max(), fine.max(), finer.max()};
+    for (int i = 0; i < 3; ++i)
+      test::validation_figure(group, name + " error at h = 1/" + std::to_string(steps[i]) + " s", errors[i], 0.0,
+                              test::not_asserted, "", src,
+                              test::figure_series{"error vs step: " + name, "h [s]",
+                                                  end_time / static_cast<double>(steps[i])});
+    test::validation_figure(group, name + " observed order (h = 1/" + std::to_string(c::steps) + ", 1/" +
+                                       std::to_string(2 * c::steps) + ")",
+                            p1, c::order, 0.2, "", "design order");
+    test::validation_figure(group, name + " observed order (h = 1/" + std::to_string(2 * c::steps) + ", 1/" +
+                                       std::to_string(4 * c::steps) + ")",
+                            p2, c::order, 0.2, "", "design order");
+    test::validation_figure(group, name + " observed attitude order", std::log2(coarse.attitude / fine.attitude),
+                            c::order, 0.2, "", "design order");
+  }
   CHECK(finer.max() > 1e-11);  // above round-off
   CHECK(std::abs(p1 - c::order) <= 0.2);
   CHECK(std::abs(p2 - c::order) <= 0.2);
@@ -120,5 +141,8 @@ TEST_CASE("The reference solution of the convergence study is converged to 1e-12
   const double change = run_error(half).max();
   WARN("lie_dormand_prince54 at h = 1/2048 s differs from the reference (1/4096 s) by " << change);
   // The 1/2048 run's own error is 2^5 times the reference's: the reference is within change/31.
+  test::validation_figure("Integrators: convergence order, coupled problem",
+                          "reference solution converged: change from h = 1/2048 to 1/4096 s", change, 0.0, 1e-12,
+                          "", "self-convergence of lie_dormand_prince54");
   CHECK(change < 1e-12);
 }

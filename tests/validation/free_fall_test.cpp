@@ -1,6 +1,7 @@
 // Report 003 appendix B.1: a store dropped in a uniform gravitational field with no ejector and
 // no aerodynamic load follows the exact parabola, for every integrator, independent of the step.
-#include "support/helpers.hpp"
+#include "support/rigid_body_cases.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/simulator.hpp"
 #include "storesep/integrators/sixdof_split.hpp"
 #include "storesep/integrators/adams_bashforth_moulton.hpp"
@@ -33,6 +34,12 @@ void check_free_fall(double dt) {
   const double tol = 4.0 * (T / dt + 1.0) * 2.2e-16 * 10.0;
   INFO("dt = " << dt << ", position error " << (r.state.p_WB_W - p_exact).norm() << ", velocity error "
                 << (r.state.v_WB_W - v_exact).norm());
+  const double worst = std::max((r.state.p_WB_W - p_exact).cwiseAbs().maxCoeff(),
+                                (r.state.v_WB_W - v_exact).cwiseAbs().maxCoeff());
+  test::validation_figure("Free fall (report 003 B.1)",
+                          std::string(test::integrator_name<Integrator>()) + " at dt = " + test::number_text(dt) +
+                              " s: largest position/velocity component error at 0.5 s",
+                          worst, 0.0, tol, "m, m/s", "exact parabola; round-off bound 4 N eps |x|");
   CHECK_THAT(Eigen::Vector3d(r.state.p_WB_W), test::is_close_to<3>(p_exact, tol));
   CHECK_THAT(Eigen::Vector3d(r.state.v_WB_W), test::is_close_to<3>(v_exact, tol));
   CHECK_THAT(r.state.q_WB, test::equals_up_to_sign(Eigen::Quaterniond::Identity(), 1e-15));

@@ -24,6 +24,7 @@
 #include <cmath>
 
 #include "support/rigid_body_cases.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/integrators/adams_bashforth_moulton.hpp"
 #include "storesep/integrators/sixdof_split.hpp"
 
@@ -115,6 +116,15 @@ TEMPLATE_TEST_CASE(
        << " steps): max |w - w_exact| / max|w| = " << err.rate_error / Omega << ", drift of L_W "
        << err.drift.L_W << ", of |L| " << err.drift.L_magnitude << ", energy " << err.drift.energy
        << " (tolerance " << tolerance << ")");
+  {
+    const std::string name = std::string(test::integrator_name<TestType>()) + " at dt = " + test::number_text(h) + " s";
+    test::validation_figure("Torque-free principal-axis body, Jacobi-elliptic solution (Landau & Lifshitz 37)", name + ": max |w - w_exact| / max |w|", err.rate_error / Omega, 0.0, tolerance,
+                            "", "exact Jacobi-elliptic rates (Boost.Math)");
+    test::validation_figure("Torque-free principal-axis body, Jacobi-elliptic solution (Landau & Lifshitz 37)", name + ": relative drift of L_W", err.drift.L_W, 0.0, tolerance, "",
+                            "conserved (exact)");
+    test::validation_figure("Torque-free principal-axis body, Jacobi-elliptic solution (Landau & Lifshitz 37)", name + ": relative drift of the energy", err.drift.energy, 0.0, 2.0 * tolerance,
+                            "", "conserved (exact)");
+  }
   CHECK(err.rate_error / Omega <= tolerance);
   CHECK(err.drift.L_W <= tolerance);
   CHECK(err.drift.L_magnitude <= tolerance);

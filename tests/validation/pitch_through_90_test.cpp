@@ -17,6 +17,7 @@
 // C Ω T (Ωh)^p with the method's principal error constant C and Ω = max|ω|, plus round-off
 // (1.7e-9 for RK4 at h = 1 ms).
 #include "support/rigid_body_cases.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/analysis/euler_angles.hpp"
 
 using namespace storesep;
@@ -106,6 +107,16 @@ TEMPLATE_TEST_CASE(
   // truncation error and round-off): no jump.
   CHECK(h.max_increment <= Omega * dt + local + 8.0 * test::eps);
   // The invariants hold as well as anywhere else.
+  {
+    const std::string name = test::integrator_name<TestType>();
+    const char* group = "Pitch through 90 deg (quaternion attitude, no gimbal lock)";
+    test::validation_figure(group, name + ": largest theta [deg]", h.max_theta / deg, 89.5, 0.5, "deg",
+                            "passes the vertical: 89..90 deg");
+    test::validation_figure(group, name + ": relative drift of |L|", h.drift.L_magnitude, 0.0, tolerance, "",
+                            "conserved (exact)");
+    test::validation_figure(group, name + ": relative drift of the energy", h.drift.energy, 0.0, 2.0 * tolerance,
+                            "", "conserved (exact)");
+  }
   CHECK(h.drift.L_magnitude <= tolerance);
   CHECK(h.drift.L_W <= tolerance);
   CHECK(h.drift.energy <= 2.0 * tolerance);

@@ -13,6 +13,7 @@
 // So N steps with |ω|Δt ≤ r drift |L| and L_W by at most about N r⁵/120, and the energy, a
 // quadratic invariant, by twice that.
 #include "support/rigid_body_cases.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/integrators/sixdof_split.hpp"
 #include "storesep/stepping/angular_rate_limit.hpp"
 
@@ -69,6 +70,12 @@ TEST_CASE(
                                        << ", of L_W " << r.drift.L_W << ", of the energy "
                                        << r.drift.energy);
   CHECK(r.drift.samples == r.steps + 1);
+  test::validation_figure("Torque-free asymmetric body (report 003 B.3)", "classic_rk4, |w| dt <= 0.05: relative drift of |L| over 0.4 s",
+                          r.drift.L_magnitude, 0.0, 1e-6, "", "conserved (exact); issue 2's goal 1e-6");
+  test::validation_figure("Torque-free asymmetric body (report 003 B.3)", "classic_rk4, |w| dt <= 0.05: relative drift of L_W over 0.4 s", r.drift.L_W,
+                          0.0, 1e-6, "", "conserved (exact); issue 2's goal 1e-6");
+  test::validation_figure("Torque-free asymmetric body (report 003 B.3)", "classic_rk4, |w| dt <= 0.05: relative drift of the energy over 0.4 s",
+                          r.drift.energy, 0.0, 1e-6, "", "conserved (exact); issue 2's goal 1e-6");
   // The issue's requirement.
   CHECK(r.drift.L_magnitude < 1e-6);
   CHECK(r.drift.L_W < 1e-6);
@@ -90,6 +97,13 @@ TEMPLATE_TEST_CASE(
        << ", energy " << large.drift.energy << " (derived bound " << bound << ")");
   // Global error of a fourth-order method: ten times the step, 10⁴ times the drift in the
   // asymptotic range; |ω|dt = 0.5 is at its edge, so ask for 10³.
+  {
+    const std::string name = test::integrator_name<TestType>();
+    test::validation_figure("Torque-free asymmetric body (report 003 B.3)", name + ", |w| dt <= 0.5: relative drift of |L|", large.drift.L_magnitude, 0.0,
+                            bound, "", "conserved; derived RK4 truncation bound N (|w| dt)^5 / 120");
+    test::validation_figure("Torque-free asymmetric body (report 003 B.3)", name + ", |w| dt <= 0.5: relative drift of L_W", large.drift.L_W, 0.0, bound,
+                            "", "conserved; derived RK4 truncation bound N (|w| dt)^5 / 120");
+  }
   CHECK(large.drift.L_magnitude > 1e3 * small.drift.L_magnitude);
   CHECK(large.drift.L_W > 1e3 * small.drift.L_W);
   CHECK(large.drift.energy > 1e3 * small.drift.energy);
@@ -112,6 +126,8 @@ TEST_CASE("Torque-free asymmetric body with RK4 at the report's fixed dt = 0.01 
        << r.steps << " steps, max |w| dt = " << r_max << "): drift of |L| " << r.drift.L_magnitude
        << ", L_W " << r.drift.L_W << ", energy " << r.drift.energy << " (derived bound " << bound
        << "; report 003's Euler-angle RK4: about 0.08)");
+  test::validation_figure("Torque-free asymmetric body (report 003 B.3)", "classic_rk4, fixed dt = 0.01 s: relative drift of |L|", r.drift.L_magnitude,
+                          0.0, bound, "", "conserved; derived RK4 bound (report 003 saw about 0.08)");
   CHECK(r.drift.L_magnitude > 1e-4);  // measurable, as the report found
   CHECK(r.drift.L_magnitude < bound);
   CHECK(r.drift.L_W < bound);
@@ -127,6 +143,8 @@ TEST_CASE(
                         << " at the end, at most " << r.drift.quaternion_norm << " during the run");
   // Each step multiplies by exp(Θ), a unit quaternion to a few eps; the product's norm error
   // grows at most linearly: below 2 N eps after N steps (about 2.5e-13 here).
+  test::validation_figure("Torque-free asymmetric body (report 003 B.3)", "lie_rk4: largest | |q| - 1 | without renormalising", r.drift.quaternion_norm,
+                          0.0, 2.0 * static_cast<double>(r.steps) * test::eps, "", "unit quaternion; 2 N eps");
   CHECK(r.drift.quaternion_norm <= 2.0 * static_cast<double>(r.steps) * test::eps);
   CHECK(r.drift.L_magnitude < 1e-6);
   CHECK(r.drift.L_W < 1e-6);
