@@ -21,8 +21,9 @@ cmake --build "$build" --target storesep_case_file_fuzz
 t1=$(date +%s)
 echo "fuzz: build took $((t1 - t0)) s"
 
-# The fuzzer adds what it finds to the first corpus directory: a scratch copy, not the seeds.
+# The fuzzer adds what it finds to the first corpus directory: a fresh scratch copy of the seeds.
 work="$build/corpus"
+rm -rf "$work"
 mkdir -p "$work" "$build/artifacts"
 shopt -s nullglob
 # The shipped cases with a precomputed flowfield grid take about 30 s each to build under ASan

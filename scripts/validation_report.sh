@@ -54,10 +54,10 @@ logs = os.path.join(out, "logs")
 status = [l.split() for l in open(os.path.join(logs, "status.txt")) if l.strip()]
 
 figures = []
-for name in sorted(os.listdir(logs)):
-    if not name.endswith(".jsonl"):
+for binary in [s[0] for s in status]:  # in the order they ran
+    name = binary + ".jsonl"
+    if not os.path.exists(os.path.join(logs, name)):
         continue
-    binary = name[:-len(".jsonl")]
     for n, line in enumerate(open(os.path.join(logs, name)), 1):
         try:
             f = json.loads(line)
@@ -145,11 +145,13 @@ for g, fs in groups.items():
                     d.write(f"{x!r} {pts[x]!r}\n")
                 d.write("\n\n")
         positive = all(x > 0 and y > 0 for pts in series.values() for x, y in pts.items())
-        gp = [f"set terminal pngcairo size 900,600 noenhanced",
+        units = sorted({f.get("unit", "") for f in fs if "series" in f} - {""})
+        gp = [f"set terminal pngcairo size 900,700 noenhanced",
               f"set output '{os.path.join(out, stem + '.png')}'",
               f"set title {json.dumps(g)}",
               f"set xlabel {json.dumps(', '.join(pnames))}",
-              "set ylabel 'value'", "set grid", "set key outside right top", "set format y '%.1e'"]
+              f"set ylabel {json.dumps('value' + (' [' + ', '.join(units) + ']' if units else ''))}",
+              "set grid", "set key below", "set format y '%.1e'"]
         if positive:
             gp += ["set logscale xy", "set format x '%.1e'"]
         plots = [f"'{data}' index {i} using 1:2 with linespoints lw 2 title {json.dumps(s)}"
