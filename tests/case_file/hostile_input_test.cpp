@@ -283,3 +283,26 @@ TEST_CASE("The runner answers hostile files with exit code 2 and writes nothing 
   CHECK(code == storesep::io::output::bad_input);
   CHECK_THAT(err, Contains("case file") && Contains("a directory"));
 }
+
+TEST_CASE("A starting pose inside the aircraft is refused like a carriage pose (issue 8 item 5)",
+          "[case_file][hostile][geometry]") {
+  // Report 003's generic store (ft) carried at A's origin, a wing 3 ft below it (10 % thick: its
+  // top 2.4 ft down, 1.6 ft under the store's bottom at carriage).
+  json c = test::valid_case();
+  c["store"]["geometry"] = {
+      {"body", json::array({{{"shape", "tangent_ogive_nose"}, {"length", 2.5}, {"radius", 0.8333333}},
+                            {{"shape", "cylinder"}, {"length", 5.0}},
+                            {{"shape", "tangent_ogive_boattail"}, {"length", 2.4166667}, {"radius", 0.5}}})}};
+  c["carriage"] = {{"cg_A", {0, 0, 0}}};
+  const json section_root = {{"leading_edge_A", {4, 0, 3}}, {"chord", 12}, {"airfoil", {{"name", "NACA 64A010"}}}};
+  const json section_tip = {{"leading_edge_A", {4, 6, 3}}, {"chord", 12}, {"airfoil", {{"name", "NACA 64A010"}}}};
+  json wing = {{"name", "lower wing"}, {"kind", "wing"}, {"mirrored", true}};
+  wing["sections"] = json::array({section_root, section_tip});
+  c["aircraft"] = {{"surfaces", json::array({wing})}};
+  c["ejector"] = {{"model", "initial_separation"}, {"offset", {0, 0, 0.5}}};
+  CHECK_NOTHROW(load(c));
+  c["ejector"]["offset"] = {0, 0, 3.0};  // the store's axis in the wing's chord plane
+  const invalid_input e = error_of(c);
+  CHECK(e.field() == "ejector.offset");
+  CHECK_THAT(e.what(), Contains("lower wing"));
+}
