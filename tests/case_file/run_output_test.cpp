@@ -273,7 +273,7 @@ TEST_CASE("A case name or output.directory that would leave the working director
       {"name with ../", [](json& c) { c["name"] = "../escape"; }, "name: got \"../escape\""},
       {"name with a separator", [](json& c) { c["name"] = "a/b"; }, "name: got \"a/b\""},
       {"name ..", [](json& c) { c["name"] = ".."; }, "name: got \"..\""},
-      {"absolute directory", [](json& c) { c["output"] = {{"directory", (tmp.path() / "abs").string()}}; },
+      {"absolute directory", [&](json& c) { c["output"] = {{"directory", (tmp.path() / "abs").string()}}; },
        "output.directory"},
       {"directory with ..", [](json& c) { c["output"] = {{"directory", "x/../../escape"}}; }, "output.directory"},
       {"directory .", [](json& c) { c["output"] = {{"directory", "."}}; }, "output.directory"},

@@ -99,7 +99,10 @@ class loads_csv_writer {
   void close(const std::string& partial_note = {}) {
     out_.close();
     if (!out_) throw std::runtime_error("error writing " + file_.string());
-    if (!partial_note.empty()) prepend_line(file_, "# PARTIAL: " + comment_safe(partial_note));
+    if (partial_note.empty()) return;
+    std::string line = "# PARTIAL: ";  // piecewise: GCC 12 -Wrestrict misfires on "..." + std::string&&
+    line += comment_safe(partial_note);
+    prepend_line(file_, line);
   }
 
  private:

@@ -56,7 +56,13 @@ inline bool has_control_character(const std::string& s) {
     if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) return true;
   return false;
 }
-inline std::string quoted_text(const std::string& s) { return "\"" + comment_safe(s) + "\""; }
+/// `s` in double quotes (piecewise: GCC 12's -Wrestrict misfires on "\"" + std::string&&).
+inline std::string quoted_text(const std::string& s) {
+  std::string q = "\"";
+  q += comment_safe(s);
+  q += '"';
+  return q;
+}
 }  // namespace detail
 
 /// The output directory a case asks for, checked as the file comment says.
