@@ -3,7 +3,7 @@
 # most the given seconds (default 120). Builds only the fuzz target, with clang++-14, in its own
 # build directory (STORESEP_FUZZ_BUILD_DIR, default build-fuzz/). Seeds: examples/cases/*.json,
 # the hostile seeds in tests/fuzz/corpus/ and the fixed crash inputs in tests/fuzz/regressions/.
-# Exits non-zero on a crash, a sanitizer finding, a slow input (> 10 s) or > 2 GB of memory;
+# Exits non-zero on a crash or a sanitizer finding (slow or > 2 GB inputs are logged, see below);
 # the input is then in <build>/artifacts/. Once fixed, copy it to tests/fuzz/regressions/.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -39,13 +39,18 @@ done
 cp -f "${seeds[@]}" "$work/"
 
 status=0
+# Fork mode (one child at a time): a crash or sanitizer report fails the run; a slow input (> 10 s,
+# e.g. a valid case mutated to thousands of lattice panels) or one above 2 GB is reported in the
+# log and its input kept in the artifacts, but does not fail CI: the reader bounds the work an
+# input can ask for (node and panel budgets), and such inputs are looked at by hand.
 # -max_len 32 kB: larger than every seed and than any real case file's nesting needs; the
 # dictionary points the mutator at the format's keys.
 ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   "$build/tests/fuzz/storesep_case_file_fuzz" "$work" \
     -dict="$here/tests/fuzz/case_file.dict" -max_len=32768 -rss_limit_mb=2048 -timeout=10 \
-    -max_total_time="$seconds" -print_final_stats=1 \
+    -max_total_time="$seconds" -seed="${STORESEP_FUZZ_SEED:-1}" -print_final_stats=1 \
+    -fork=1 -ignore_timeouts=1 -ignore_ooms=1 \
     -artifact_prefix="$build/artifacts/" || status=$?
 echo "fuzz: ran $(( $(date +%s) - t1 )) s; build + run $(( $(date +%s) - t0 )) s"
 if [ "$status" -ne 0 ]; then

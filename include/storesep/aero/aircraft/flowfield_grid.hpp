@@ -98,6 +98,10 @@ template <class Flowfield>
   requires AircraftFlowfield<Flowfield>
 class flowfield_grid {
  public:
+  /// The node counts per axis of the uniform grid the spacing constructor builds (checked; see
+  /// `nodes_for`): lets a caller check a node budget before any flowfield evaluation.
+  static Eigen::Array3i uniform_nodes(const grid_box& box, double spacing) { return nodes_for(box, spacing); }
+
   /// Samples `direct` on a uniform grid over `box` with node spacing at most `spacing` [m] per axis.
   flowfield_grid(Flowfield direct, const grid_box& box, double spacing)
       : flowfield_grid(std::move(direct), box, nodes_for(box, spacing)) {}
@@ -286,13 +290,21 @@ class flowfield_grid {
                 (box.upper_A.array() > box.lower_A.array()).all(),
             "grid.box", "an empty or non-finite box", "upper_A > lower_A on every axis");
   }
+  /// Node counts per axis of a uniform grid over `box` with spacing at most `spacing` [m].
+  /// The counts are computed in floating point and checked (each ≤ 1e6, product ≤ 5e7)
+  /// before any conversion to int, so a huge box or a tiny spacing is an input error, never an
+  /// overflow (found by the case-file fuzzer, tests/fuzz/regressions/grid_*).
   static Eigen::Array3i nodes_for(const grid_box& box, double spacing) {
     require(std::isfinite(spacing) && spacing > 0.0, "grid.spacing", spacing, "a node spacing > 0 m");
     check_box(box);
-    Eigen::Array3i n;
+    Eigen::Array3d counts;
     for (int a = 0; a < 3; ++a)
-      n[a] = std::max(2, static_cast<int>(std::ceil((box.upper_A[a] - box.lower_A[a]) / spacing - 1e-9)) + 1);
-    return n;
+      counts[a] = std::max(2.0, std::ceil((box.upper_A[a] - box.lower_A[a]) / spacing - 1e-9) + 1.0);
+    require((counts <= 1e6).all() && counts.prod() <= 5e7, "grid.spacing", spacing,
+            "a spacing that gives at most 5e7 grid nodes over the box (it gives " +
+                storesep::detail::to_text(counts.prod()) + ")",
+            "raise the spacing or shrink the box");
+    return counts.cast<int>();
   }
   Eigen::Index index(int i, int j, int k) const {
     return static_cast<Eigen::Index>(i) + static_cast<Eigen::Index>(n_.x()) *

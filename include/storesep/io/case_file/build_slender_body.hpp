@@ -260,6 +260,21 @@ inline slender_body_build build_slender_body(const case_spec& c, const flight_co
     const aero::aircraft::grid_box box =
         aero::aircraft::store_path_box(carriage.cg_A, length, f.drop_distance, f.lateral_half_width, f.aft_drift, f.margin);
     using grid_t = aero::aircraft::flowfield_grid<aero::aircraft::aircraft_flowfield>;
+    // The node budget is checked on the uniform starting grid BEFORE it is sampled (each node is
+    // a direct flowfield evaluation: a 1 cm spacing would run for tens of minutes).
+    Eigen::Array3i uniform;
+    try {
+      uniform = grid_t::uniform_nodes(box, f.spacing);
+    } catch (const invalid_input& e) {
+      throw invalid_input("aero.flowfield.spacing", storesep::detail::to_text(f.spacing), e.expected(),
+                          "raise the spacing (0.1 m is typical) or reduce drop_distance, lateral_half_width, aft_drift, margin");
+    }
+    const double start_count = uniform.cast<double>().prod();
+    if (start_count > f.max_nodes)
+      throw invalid_input("aero.flowfield.spacing", storesep::detail::to_text(f.spacing),
+                          "a spacing whose uniform starting grid (" + storesep::detail::to_text(start_count) +
+                              " nodes) fits aero.flowfield.max_nodes = " + storesep::detail::to_text(f.max_nodes),
+                          "raise the spacing or max_nodes");
     grid_t grid(std::move(field), box, f.spacing);
     const std::size_t start_nodes = grid.node_count();
     // The store's load points over the path (store_path_samples.hpp), from the same geometry.
