@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lattice_cases.hpp"
+#include "support/validation_figure.hpp"
 #include "storesep/aero/aircraft/wlad_configuration.hpp"
 
 using namespace storesep;
@@ -164,6 +165,9 @@ TEST_CASE("With its default core the lattice matches an independent singular lat
     const double reference = singular_lattice(k.c).lift_slope();
     INFO(k.name << ": C_La library " << library << ", singular reference " << reference << ", ratio - 1 = "
                 << library / reference - 1.0);
+    validation_figure("vortex lattice: non-uniform meshes vs an independent singular lattice",
+                      std::string("C_La ") + k.name, library, reference, 1e-3 * reference, "1/rad",
+                      "singular horseshoe lattice written in the test (Katz & Plotkin ch. 12)");
     CHECK(std::abs(library / reference - 1.0) < 1e-3);
   }
 }
@@ -189,6 +193,10 @@ TEST_CASE("Lift slopes do not depend on the core fraction below 0.1 on non-unifo
     const double b = lift_slope(aircraft_model(c, 0.0, lattice_only(0.01)));
     const double d = lift_slope(aircraft_model(c, 0.0, lattice_only(0.001)));
     INFO("C_La at f = 0.1, 0.01, 0.001: " << a << ", " << b << ", " << d);
+    validation_figure("vortex lattice: core independence", "C_La at core 0.1 vs 0.001", a, d, 1e-3 * d, "1/rad",
+                      "(2f)^4 core error bound, vortex_lattice.hpp");
+    validation_figure("vortex lattice: core independence", "C_La at core 0.01 vs 0.001", b, d, 1e-6 * d, "1/rad",
+                      "(2f)^4 core error bound, vortex_lattice.hpp");
     CHECK(std::abs(a / d - 1.0) < 1e-3);
     CHECK(std::abs(b / d - 1.0) < 1e-6);
   }
@@ -204,6 +212,10 @@ TEST_CASE("The cosine-spaced clipped delta's lift slope converges monotonically 
     slope.push_back(lift_slope(aircraft_model(c, 0.0)));
     reference.push_back(singular_lattice(c).lift_slope());
     INFO(nc << "x" << ns << ": C_La " << slope.back() << ", singular " << reference.back());
+    validation_figure("vortex lattice: cosine clipped delta refinement", "C_La " + std::to_string(nc) + "x" + std::to_string(ns),
+                      slope.back(), reference.back(), 1e-3 * reference.back(), "1/rad",
+                      "singular lattice on the same nodes",
+                      figure_series{"cosine clipped delta C_La (lattice)", "spanwise strips", double(ns)});
     CHECK(std::abs(slope.back() / reference.back() - 1.0) < 1e-3);
   }
   for (std::size_t i = 2; i < slope.size(); ++i) {
@@ -230,6 +242,9 @@ TEST_CASE("The induced velocity below the clipped delta's root matches the singu
         const Eigen::Vector3d p(x, 0.0, z);
         const Eigen::Vector3d q = f.perturbation_velocity(p), r = ref.perturbation_velocity(f.freestream_A(), p);
         INFO("x " << x << ", z " << z << ": library " << q.transpose() << ", singular " << r.transpose());
+        validation_figure("vortex lattice: induced velocity below the delta root",
+                          "|q - q_singular| at x " + number_text(x) + " z " + number_text(z), (q - r).norm(), 0.0,
+                          5e-3 * r.norm(), "1/V", "singular lattice written in the test");
         CHECK((q - r).norm() < 5e-3 * r.norm());
       }
   }
@@ -266,6 +281,8 @@ TEST_CASE("Planar wings have span efficiency e <= 1 and positive induced drag (M
     const double e_sheet = e * ratio * ratio;
     INFO(k.name << ": C_Di " << f.induced_drag_coefficient() << ", e = " << e << ", e (sheet lift) = " << e_sheet
                 << ", lift ratio sheet/lattice " << ratio);
+    validation_figure("induced drag: Munk's theorem on planar wings", std::string("e (sheet lift) ") + k.name, e_sheet,
+                      1.0, 0.1, "-", "Munk: e <= 1 (asserted one-sided)");
     CHECK(f.induced_drag_coefficient() > 0.0);
     CHECK(e_sheet <= 1.0);
     CHECK(e - 1.0 < 2.0 * (1.0 - ratio) + 1e-6);
@@ -298,6 +315,9 @@ TEST_CASE("The elliptic wing's span efficiency converges to 1 (Prandtl; Munk)",
     const double e = f.lift_coefficient() * f.lift_coefficient() / (std::numbers::pi * A * f.induced_drag_coefficient());
     const double ratio = sheet_to_lattice_lift(f);
     es.push_back(e);
+    validation_figure("induced drag: elliptic wing", "e at N = " + std::to_string(N), e, 1.0,
+                      N >= 20 ? 2e-3 : not_asserted, "-", "Prandtl lifting line: e = 1 for the elliptic load",
+                      figure_series{"elliptic wing span efficiency e", "strips", double(N)});
     INFO("N = " << N << ": e = " << e << ", e (sheet lift) = " << e * ratio * ratio);
     CHECK(e * ratio * ratio <= 1.0);
     if (N >= 20) CHECK(std::abs(e - 1.0) < 2e-3);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "support/validation_figure.hpp"
 #include "storesep/analysis/euler_angles.hpp"
 #include "storesep/io/case_file/run_with.hpp"
 #include "storesep/io/output/run_case.hpp"
@@ -61,6 +62,14 @@ TEST_CASE("The flagship trajectory through the refined flowfield grid matches di
   report("refined", grid);
   report("uniform", uniform);
   std::cout << grid.aero << "\n";
+  for (auto [name, g, d] : {std::tuple{"theta at 0.4 s", grid.attitude_deg.theta, direct.attitude_deg.theta},
+                             std::tuple{"psi at 0.4 s", grid.attitude_deg.psi, direct.attitude_deg.psi},
+                             std::tuple{"phi at 0.4 s", grid.attitude_deg.phi, direct.attitude_deg.phi}})
+    storesep::test::validation_figure("flowfield grid: flagship trajectory vs direct evaluation", name, g, d, 0.1, "deg",
+                                      "the same run with the lattice evaluated directly");
+  storesep::test::validation_figure("flowfield grid: flagship trajectory vs direct evaluation", "max |position difference|",
+                                    (grid.p_m - direct.p_m).cwiseAbs().maxCoeff(), 0.0, 1e-3, "m",
+                                    "the same run with the lattice evaluated directly");
   CHECK(std::abs(grid.attitude_deg.theta - direct.attitude_deg.theta) < 0.1);
   CHECK(std::abs(grid.attitude_deg.psi - direct.attitude_deg.psi) < 0.1);
   CHECK(std::abs(grid.attitude_deg.phi - direct.attitude_deg.phi) < 0.1);
