@@ -192,8 +192,10 @@ TEST_CASE("A run over an earlier one replaces only the runner's own files, summa
   REQUIRE(r.code == output::ok);
   CHECK(test::json_of(dir / "summary.json")["status"] == "reached_end_time");
   CHECK(test::json_of(dir / "summary.json")["partial_output"] == false);
-  CHECK(whole_csv(dir / "trajectory.csv", 13).size() == 1001);  // 0.1 s at 1e-4 s, and the initial state
-  CHECK(whole_csv(dir / "loads.csv", 31).size() == 1001);
+  // 0.1 s at 1e-4 s, the initial state, and the two steps the piston cut-off events split
+  // (located events are landed on: the step budget test counts them too)
+  CHECK(whole_csv(dir / "trajectory.csv", 13).size() == 1003);
+  CHECK(whole_csv(dir / "loads.csv", 31).size() == 1003);
   for (const char* png : {"trajectory.png", "velocities.png", "loads.png"}) CHECK_FALSE(fs::exists(dir / png));
   CHECK(test::text_of(dir / "notes.txt") == "the user's notes");
   CHECK(fs::is_directory(dir / "subdir"));
