@@ -50,7 +50,7 @@ UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   "$build/tests/fuzz/storesep_case_file_fuzz" "$work" \
     -dict="$here/tests/fuzz/case_file.dict" -max_len=32768 -rss_limit_mb=2048 -timeout=10 \
     -max_total_time="$seconds" -seed="${STORESEP_FUZZ_SEED:-1}" -print_final_stats=1 \
-    -fork=1 -ignore_timeouts=1 -ignore_ooms=1 \
+    -fork=1 -ignore_timeouts=1 -ignore_ooms=1 -print_funcs=0 \
     -artifact_prefix="$build/artifacts/" || status=$?
 echo "fuzz: ran $(( $(date +%s) - t1 )) s; build + run $(( $(date +%s) - t0 )) s"
 if [ "$status" -ne 0 ]; then
