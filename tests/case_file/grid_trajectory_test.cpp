@@ -86,7 +86,13 @@ TEST_CASE("The flagship's trajectory responds to CA as the axial force's impulse
   const double S = base.store.reference_area, m = base.store.mass, t = 0.4;
   std::vector<std::pair<double, end_state>> runs;
   for (double ca : {0.3, 0.5 * CA, CA, 1.5 * CA}) {
-    runs.emplace_back(ca, run_flagship([ca](case_file::case_spec& c) { c.aero.slender_body.axial_force_coefficient = ca; }));
+    // The uniform 0.1 m grid (path_tolerance 0.5: no refinement): the axial impulse does not
+    // depend on the grid's few-% error near the pylon, and four refined grids would cost
+    // minutes under the sanitizers.
+    runs.emplace_back(ca, run_flagship([ca](case_file::case_spec& c) {
+                        c.aero.slender_body.axial_force_coefficient = ca;
+                        c.aero.slender_body.flowfield.path_tolerance = 0.5;
+                      }));
     const end_state& e = runs.back().second;
     std::cout << "CA " << ca << ": x " << e.p_m.x() << " m, z " << e.p_m.z() << " m, theta " << e.attitude_deg.theta
               << " deg, psi " << e.attitude_deg.psi << " deg, phi " << e.attitude_deg.phi << " deg at 0.4 s\n";
