@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "case_fixtures.hpp"
+#include "runner_fixtures.hpp"
 #include "storesep/io/case_file/build.hpp"
 #include "storesep/io/case_file/write.hpp"
 #include "storesep/io/output/run_case.hpp"
@@ -38,16 +39,6 @@ std::string fixture_text_with(const std::string& object, const std::string& inse
   const std::size_t brace = t.find('{', at);
   t.insert(brace + 1, insert);
   return t;
-}
-
-const policy_registry& rk4_fixed_registry() {
-  static const policy_registry reg = [] {
-    policy_registry r;
-    add_legal_pairs(r, std::tuple{named_integrator<integrators::classic_rk4<double>>{"classic_rk4"}},
-                    std::tuple{named_controller<stepping::fixed_step<double>>{controller_kind::fixed}});
-    return r;
-  }();
-  return reg;
 }
 
 }  // namespace
@@ -269,7 +260,7 @@ TEST_CASE("The runner answers hostile files with exit code 2 and writes nothing 
     req.out_dir = out;
     req.quiet = true;
     std::ostringstream o, err;
-    const int code = storesep::io::output::run_case(req, rk4_fixed_registry(), o, err);
+    const int code = storesep::io::output::run_case(req, storesep::test::rk4_fixed_registry(), o, err);
     return std::pair{code, err.str()};
   };
   for (const auto& [text, key] : files) {
