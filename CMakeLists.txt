@@ -25,15 +25,41 @@ target_include_directories(storesep INTERFACE
 target_compile_features(storesep INTERFACE cxx_std_20)
 target_link_libraries(storesep INTERFACE Eigen3::Eigen Boost::headers)
 
+# The compiled-once form (include/storesep/core/config.hpp): the same headers with
+# STORESEP_SEPARATE_COMPILATION, and the non-template definitions (src/, one file per concern)
+# in a static library. The project's own tests, examples, benchmarks and runner use it; the
+# installed package offers both (storesep::storesep header-only, storesep::compiled).
+option(STORESEP_BUILD_COMPILED "Build and install the compiled-once form storesep::compiled" ON)
+if(STORESEP_BUILD_COMPILED)
+  find_package(nlohmann_json 3 REQUIRED)   # the case-file layer's implementation files use it
+  file(GLOB storesep_compiled_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+  add_library(storesep_compiled STATIC ${storesep_compiled_sources})
+  add_library(storesep::compiled ALIAS storesep_compiled)
+  set_target_properties(storesep_compiled PROPERTIES EXPORT_NAME compiled OUTPUT_NAME storesep
+                                                     POSITION_INDEPENDENT_CODE ON)
+  target_compile_definitions(storesep_compiled PUBLIC STORESEP_SEPARATE_COMPILATION)
+  target_link_libraries(storesep_compiled PUBLIC storesep PRIVATE nlohmann_json::nlohmann_json
+                                          $<BUILD_INTERFACE:storesep_warnings>)
+endif()
+
 install(TARGETS storesep EXPORT storesepTargets)
+if(STORESEP_BUILD_COMPILED)
+  install(TARGETS storesep_compiled EXPORT storesepTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
 install(DIRECTORY include/storesep DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT storesepTargets NAMESPACE storesep:: FILE storesepTargets.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/storesep)
 configure_package_config_file(cmake/storesepConfig.cmake.in
   ${PROJECT_BINARY_DIR}/storesepConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/storesep)
+# With storesep::compiled the package holds a static library: it is no longer arch-independent.
+if(STORESEP_BUILD_COMPILED)
+  set(storesep_arch_flag "")
+else()
+  set(storesep_arch_flag ARCH_INDEPENDENT)
+endif()
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/storesepConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  COMPATIBILITY SameMinorVersion ${storesep_arch_flag})
 install(FILES ${PROJECT_BINARY_DIR}/storesepConfig.cmake ${PROJECT_BINARY_DIR}/storesepConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/storesep)
 
@@ -43,9 +69,9 @@ install(FILES ${PROJECT_BINARY_DIR}/storesepConfig.cmake ${PROJECT_BINARY_DIR}/s
 add_library(storesep_warnings INTERFACE)
 target_compile_options(storesep_warnings INTERFACE -Wall -Wextra -Wpedantic)
 # Warnings are errors in the production configuration (Release, what the README's test command
-# builds). The sanitizer configuration is there for its run-time checks and is built at -O1,
-# where GCC 12 reports different (flow-sensitive, often false) -Wmaybe-uninitialized warnings
-# inside Eigen and Catch2: there they stay warnings.
+# builds). The sanitizer configuration is there for its run-time checks (built at -O0, .ci/run),
+# where GCC 12 reports different flow-sensitive, often false, warnings inside Eigen and Catch2:
+# there they stay warnings.
 if(NOT STORESEP_SANITIZE)
   target_compile_options(storesep_warnings INTERFACE -Werror)
 endif()
@@ -53,6 +79,9 @@ if(STORESEP_SANITIZE)
   target_compile_options(storesep_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                      -fno-sanitize-recover=all)
   target_link_options(storesep_warnings INTERFACE -fsanitize=address,undefined)
+  # Long numerical validations run at coarse settings under the sanitizers (tests/support/
+  # coarse_settings.hpp; their names carry [coarse_under_sanitizers]); Release runs them in full.
+  target_compile_definitions(storesep_warnings INTERFACE STORESEP_SANITIZER_BUILD)
 endif()
 
 # nlohmann-json: the case-file reader (include/storesep/io/case_file/, optional for library

@@ -10,7 +10,7 @@ find_package(benchmark REQUIRED)
 # checks and registers the benchmarks whose names are built at run time.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 add_executable(storesep_bench main.cpp ${bench_sources})
-target_link_libraries(storesep_bench PRIVATE benchmark::benchmark storesep::storesep storesep_warnings)
+target_link_libraries(storesep_bench PRIVATE benchmark::benchmark storesep::compiled storesep_warnings)
 
 # Timings need an optimised build: the build type's flags (Release: -O3 -DNDEBUG) are used;
 # without a build type there would be none, so -O2 is added then.

@@ -20,7 +20,7 @@
 #include "storesep/aero/flowfield/uniform_flowfield.hpp"
 #include "storesep/aero/slender_body_aero.hpp"
 #include "storesep/aero/store/generic_store.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/core/units.hpp"
 #include "storesep/ejectors/generic_store_ejector.hpp"
 #include "storesep/simulator.hpp"

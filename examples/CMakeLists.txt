@@ -4,7 +4,7 @@ set(storesep_examples
 )
 foreach(example IN LISTS storesep_examples)
   add_executable(${example} ${example}.cpp)
-  target_link_libraries(${example} PRIVATE storesep::storesep storesep_warnings)
+  target_link_libraries(${example} PRIVATE storesep::compiled storesep_warnings)
 endforeach()
 
 # ---------------------------------------------------------------------------
@@ -17,7 +17,7 @@ add_library(storesep_case_registry STATIC
   runner/registry_native_basic.cpp
   runner/registry_native_adaptive.cpp
   runner/registry_odeint.cpp)
-target_link_libraries(storesep_case_registry PUBLIC storesep::storesep nlohmann_json::nlohmann_json
+target_link_libraries(storesep_case_registry PUBLIC storesep::compiled nlohmann_json::nlohmann_json
                                              PRIVATE storesep_warnings)
 target_include_directories(storesep_case_registry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -14,9 +14,9 @@ build="${STORESEP_FUZZ_BUILD_DIR:-$here/build-fuzz}"
 t0=$(date +%s)
 # -O1 with line tables (file:line in the stacks); only the fuzz target: no tests, examples,
 # benchmarks.
-cmake -S "$here" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=None \
+cmake -S "$here" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=None \
       -DCMAKE_CXX_FLAGS="-O1 -g1" -DSTORESEP_BUILD_FUZZ=ON -DSTORESEP_BUILD_TESTS=OFF \
-      -DSTORESEP_BUILD_BENCHMARKS=OFF -DSTORESEP_BUILD_EXAMPLES=OFF >/dev/null
+      -DSTORESEP_BUILD_BENCHMARKS=OFF -DSTORESEP_BUILD_EXAMPLES=OFF -DSTORESEP_BUILD_COMPILED=OFF >/dev/null
 cmake --build "$build" --target storesep_case_file_fuzz
 t1=$(date +%s)
 echo "fuzz: build took $((t1 - t0)) s"

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  g++ cmake make            # compiler and build
+  g++ cmake make ninja-build  # compiler and build (Ninja: the build tool of scripts/test.sh and CI)
   libeigen3-dev             # Eigen 3.4: linear algebra, AutoDiff
   libboost-dev              # Boost 1.74 headers: Odeint, Math (Jacobi elliptic functions)
   catch2                    # Catch2 v2.13: tests

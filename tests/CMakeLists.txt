@@ -8,8 +8,19 @@ add_library(storesep_catch_main STATIC support/catch_main.cpp)
 # Catch2's own implementation (std::regex inside) trips GCC 12's -Wmaybe-uninitialized at -O1
 # with the sanitizers; it is third-party code, so that one warning is not an error there.
 set_source_files_properties(support/catch_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-target_link_libraries(storesep_catch_main PUBLIC Catch2::Catch2 storesep::storesep storesep_warnings)
+# The tests use the compiled-once form (storesep::compiled, include/storesep/core/config.hpp);
+# the header-only form is built by tests/consumer and the fuzz target.
+target_link_libraries(storesep_catch_main PUBLIC Catch2::Catch2 storesep::compiled storesep_warnings)
 target_include_directories(storesep_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# One precompiled header for every test executable: Catch2, Eigen and the standard library
+# (tests/support/precompiled.hpp), parsed once instead of once per test file.
+add_library(storesep_test_pch OBJECT support/precompiled.cpp)
+target_link_libraries(storesep_test_pch PRIVATE storesep_catch_main)
+if(TARGET nlohmann_json::nlohmann_json)
+  target_link_libraries(storesep_test_pch PRIVATE nlohmann_json::nlohmann_json)
+endif()
+target_precompile_headers(storesep_test_pch PRIVATE support/precompiled.hpp)
 
 file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS test_dirs)
@@ -27,6 +38,7 @@ foreach(dir IN LISTS test_dirs)
   if(TARGET nlohmann_json::nlohmann_json)
     target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
   endif()
+  target_precompile_headers(${target} REUSE_FROM storesep_test_pch)
   target_compile_definitions(${target} PRIVATE STORESEP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/cases")
   catch_discover_tests(${target} TEST_PREFIX "${dir}: " PROPERTIES TIMEOUT 600)
 endforeach()
@@ -52,3 +64,13 @@ foreach(src IN LISTS compile_fail_sources)
   set_tests_properties("compile_fail: ${name}" PROPERTIES WILL_FAIL FALSE
                        PASS_REGULAR_EXPRESSION "${expected}")
 endforeach()
+
+# The include direction of include/storesep/ (scripts/check_layers.sh), and a control that the
+# check fails on a header that includes a layer above its own.
+add_test(NAME "layers: every include runs down the layers"
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME "layers: the check fails on an include that runs up"
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layers_control
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/layers_control.cmake)
+set_tests_properties("layers: the check fails on an include that runs up" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "core/frames.hpp:[0-9]+ includes storesep/simulator.hpp")

@@ -33,9 +33,9 @@
 #include <vector>
 
 #include "storesep/core/policy_hooks.hpp"
-#include "storesep/io/restart_archive.hpp"
+#include "storesep/core/restart_archive.hpp"
 #include "storesep/simulator/policies.hpp"
-#include "storesep/simulator/run_context.hpp"
+#include "storesep/loads/run_context.hpp"
 #include "storesep/simulator/run_options.hpp"
 #include "storesep/simulator/run_result.hpp"
 #include "storesep/simulator/system.hpp"

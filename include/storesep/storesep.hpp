@@ -48,7 +48,7 @@
 #include "storesep/stepping/fuzzy_logic_controller.hpp"
 #include "storesep/stepping/inverse_rate_law.hpp"
 
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/analysis/observers.hpp"
 #include "storesep/analysis/recorder.hpp"
 #include "storesep/simulator.hpp"

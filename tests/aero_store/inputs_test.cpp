@@ -9,7 +9,7 @@
 #include "storesep/aero/flowfield/uniform_flowfield.hpp"
 #include "storesep/aero/slender_body_aero.hpp"
 #include "storesep/aero/store/generic_store.hpp"
-#include "storesep/simulator/run_context.hpp"
+#include "storesep/loads/run_context.hpp"
 #include "support/helpers.hpp"
 
 using namespace storesep;

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <span>
 
-#include "storesep/aero/coefficients.hpp"
+#include "storesep/loads/aero_coefficients.hpp"
 #include "storesep/core/state.hpp"
 #include "storesep/dynamics/mass_properties.hpp"
 #include "storesep/environment/flight_condition.hpp"

@@ -12,7 +12,7 @@
 #include "storesep/aero/captive_trajectory_mode.hpp"
 #include "storesep/aero/grid_table_aero.hpp"
 #include "storesep/aero/stability_derivatives.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/simulator.hpp"
 
 using namespace storesep;

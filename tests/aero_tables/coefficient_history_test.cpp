@@ -13,7 +13,7 @@
 #include "storesep/aero/coefficient_history.hpp"
 #include "storesep/aero/constant_coefficients.hpp"
 #include "storesep/aero/rate_damping.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/simulator.hpp"
 
 using namespace storesep;

@@ -2,7 +2,7 @@
 // A load query with the storage it refers to, for calling aero models directly in tests:
 // the generic store in the report 003 D.5 flight condition, at carriage unless changed.
 #include "support/helpers.hpp"
-#include "storesep/aero/coefficients.hpp"
+#include "storesep/loads/aero_coefficients.hpp"
 #include "storesep/loads/load_query.hpp"
 
 namespace storesep::test {

@@ -25,7 +25,7 @@
 #include "support/validation_figure.hpp"
 #include "storesep/aero/callable_coefficients.hpp"
 #include "storesep/aero/rate_damping.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 
 using namespace storesep;
 

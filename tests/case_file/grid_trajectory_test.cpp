@@ -8,7 +8,7 @@
 #include <iostream>
 
 #include "support/validation_figure.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/io/case_file/run_with.hpp"
 #include "storesep/io/output/run_case.hpp"
 

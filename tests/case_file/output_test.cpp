@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "case_fixtures.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/io/output/csv_comments.hpp"
 #include "storesep/io/output/output_directory.hpp"
 #include "storesep/io/output/progress_line.hpp"

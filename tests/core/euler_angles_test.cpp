@@ -1,4 +1,4 @@
-// Yaw-pitch-roll (3-2-1) Euler angles of analysis/euler_angles.hpp: angles -> quaternion ->
+// Yaw-pitch-roll (3-2-1) Euler angles of core/euler_angles.hpp: angles -> quaternion ->
 // angles over a grid that includes the ±90° pitch singularity, and quaternion -> angles ->
 // quaternion for arbitrary attitudes (report 003 appendix G, Flight Axis angles; reports 000, 004).
 //
@@ -11,7 +11,7 @@
 
 #include "support/helpers.hpp"
 #include "support/validation_figure.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/core/so3.hpp"
 
 using namespace storesep;

@@ -6,7 +6,7 @@
 #include <type_traits>
 
 #include "support/helpers.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/core/frames.hpp"
 #include "storesep/core/so3.hpp"
 #include "storesep/core/units.hpp"

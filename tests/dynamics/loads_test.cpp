@@ -13,7 +13,7 @@
 #include "storesep/aero/constant_coefficients.hpp"
 #include "storesep/aero/no_aero.hpp"
 #include "storesep/aero/rate_damping.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/constraints/free_flight.hpp"
 #include "storesep/ejectors/no_ejector.hpp"
 #include "storesep/loads/user_loads.hpp"

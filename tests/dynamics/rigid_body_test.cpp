@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "support/helpers.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/core/so3.hpp"
 #include "storesep/dynamics/rigid_body.hpp"
 

@@ -8,7 +8,7 @@
 
 #include "support/helpers.hpp"
 #include "support/validation_figure.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/ejectors/generic_store_ejector.hpp"
 #include "storesep/simulator.hpp"
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "support/helpers.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/core/so3.hpp"
 #include "storesep/ejectors/prescribed_motion.hpp"
 #include "storesep/simulator.hpp"

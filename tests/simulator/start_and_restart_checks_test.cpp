@@ -6,7 +6,7 @@
 
 #include "simulator/loop_support.hpp"
 #include "storesep/ejectors/initial_separation.hpp"
-#include "storesep/io/restart_archive.hpp"
+#include "storesep/core/restart_archive.hpp"
 
 using namespace storesep;
 using namespace storesep::test;

@@ -9,7 +9,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/helpers.hpp"
-#include "storesep/io/restart_archive.hpp"
+#include "storesep/core/restart_archive.hpp"
 #include "storesep/stepping/fuzzy_logic_controller.hpp"
 #include "storesep/stepping/inverse_rate_law.hpp"
 

@@ -18,7 +18,7 @@
 // (1.7e-9 for RK4 at h = 1 ms).
 #include "support/rigid_body_cases.hpp"
 #include "support/validation_figure.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 
 using namespace storesep;
 

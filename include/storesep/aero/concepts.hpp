@@ -23,7 +23,7 @@
 
 #include <concepts>
 
-#include "storesep/aero/coefficients.hpp"
+#include "storesep/loads/aero_coefficients.hpp"
 #include "storesep/core/concepts.hpp"
 #include "storesep/loads/load_query.hpp"
 

@@ -46,7 +46,7 @@
 
 #include "storesep/aero/concepts.hpp"
 #include "storesep/core/policy_hooks.hpp"
-#include "storesep/simulator/run_context.hpp"
+#include "storesep/loads/run_context.hpp"
 
 namespace storesep::aero {
 

@@ -11,7 +11,7 @@
 /// | axis name | variable | unit | taken from the query |
 /// |-----------|----------|------|----------------------|
 /// | `dx`, `dy`, `dz` | CG displacement from carriage, p_WB_W − p_carriage_W, in W (the Flight Axis System of a steady release: x along the flight path, y right, z down) | m | `state.p_WB_W` |
-/// | `psi`, `theta`, `phi` | 3-2-1 Euler angles of the store relative to its carriage attitude: R_CB = R_WCᵀ R_WB = Rz(ψ) Ry(θ) Rx(φ) (analysis/euler_angles.hpp) | rad | `state.q_WB` |
+/// | `psi`, `theta`, `phi` | 3-2-1 Euler angles of the store relative to its carriage attitude: R_CB = R_WCᵀ R_WB = Rz(ψ) Ry(θ) Rx(φ) (core/euler_angles.hpp) | rad | `state.q_WB` |
 /// | `alpha`, `beta` | store incidence atan2(w, u) and sideslip asin(v/V) of the air-relative velocity in B | rad | `airflow.alpha`, `airflow.beta` |
 /// | `mach` | freestream Mach V∞/a∞ (the tunnel Mach of the survey) | – | `flight.mach()` |
 ///
@@ -40,8 +40,8 @@
 
 #include "storesep/aero/concepts.hpp"
 #include "storesep/aero/tables/rectilinear_table.hpp"
-#include "storesep/analysis/euler_angles.hpp"
-#include "storesep/simulator/run_context.hpp"
+#include "storesep/core/euler_angles.hpp"
+#include "storesep/loads/run_context.hpp"
 
 namespace storesep::aero {
 

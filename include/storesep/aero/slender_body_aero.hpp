@@ -58,7 +58,7 @@
 #include "storesep/aero/store/viscous_crossflow.hpp"
 #include "storesep/core/error.hpp"
 #include "storesep/geometry/store_geometry.hpp"
-#include "storesep/simulator/run_context.hpp"
+#include "storesep/loads/run_context.hpp"
 
 namespace storesep::aero {
 

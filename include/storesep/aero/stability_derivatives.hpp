@@ -6,7 +6,7 @@
 ///   CA = CA0 + CAα² α²        CY = CYβ β           CN = CN0 + CNα α
 ///   Cl = Cl0 + Clβ β          Cm = Cm0 + Cmα α     Cn = Cnβ β
 ///
-/// (report 003 conventions, aero/coefficients.hpp; derivatives per radian). α = atan2(w, u) and
+/// (report 003 conventions, loads/aero_coefficients.hpp; derivatives per radian). α = atan2(w, u) and
 /// β = asin(v/V) are read from `load_query::airflow`, the store's velocity relative to the air
 /// in body axes (environment/flight_condition.hpp, `compute_airflow`), so the incidence induced
 /// by the store's own translation is included: a store moving down at w relative to the

@@ -21,7 +21,7 @@
 #include <utility>
 
 #include "storesep/core/state.hpp"
-#include "storesep/simulator/load_breakdown.hpp"
+#include "storesep/loads/load_breakdown.hpp"
 
 namespace storesep {
 

@@ -18,7 +18,7 @@
 #include <optional>
 #include <vector>
 
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/analysis/observers.hpp"
 
 namespace storesep {

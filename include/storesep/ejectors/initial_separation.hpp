@@ -23,7 +23,7 @@
 #include "storesep/core/units.hpp"
 #include "storesep/ejectors/concepts.hpp"
 #include "storesep/environment/aircraft_motion.hpp"
-#include "storesep/simulator/run_context.hpp"
+#include "storesep/loads/run_context.hpp"
 
 namespace storesep::ejectors {
 

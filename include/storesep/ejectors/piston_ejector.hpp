@@ -33,7 +33,7 @@
 #include "storesep/ejectors/concepts.hpp"
 #include "storesep/ejectors/piston.hpp"
 #include "storesep/environment/aircraft_motion.hpp"
-#include "storesep/simulator/run_context.hpp"
+#include "storesep/loads/run_context.hpp"
 
 namespace storesep::ejectors {
 

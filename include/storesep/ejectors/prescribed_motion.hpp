@@ -45,11 +45,11 @@
 #include <string_view>
 #include <vector>
 
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/core/error.hpp"
 #include "storesep/core/frames.hpp"
 #include "storesep/ejectors/concepts.hpp"
-#include "storesep/simulator/run_context.hpp"
+#include "storesep/loads/run_context.hpp"
 
 namespace storesep::ejectors {
 

@@ -15,8 +15,8 @@
 #include "storesep/aero/concepts.hpp"
 #include "storesep/core/policy_hooks.hpp"
 #include "storesep/ejectors/concepts.hpp"
-#include "storesep/io/restart_archive.hpp"
-#include "storesep/simulator/run_context.hpp"
+#include "storesep/core/restart_archive.hpp"
+#include "storesep/loads/run_context.hpp"
 
 namespace storesep::io {
 

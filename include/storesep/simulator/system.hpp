@@ -24,7 +24,7 @@
 #include "storesep/aero/concepts.hpp"
 #include "storesep/core/policy_hooks.hpp"
 #include "storesep/dynamics/rigid_body.hpp"
-#include "storesep/simulator/load_breakdown.hpp"
+#include "storesep/loads/load_breakdown.hpp"
 
 namespace storesep {
 

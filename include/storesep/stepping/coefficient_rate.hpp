@@ -31,7 +31,7 @@
 
 #include <Eigen/Core>
 
-#include "storesep/aero/coefficients.hpp"
+#include "storesep/loads/aero_coefficients.hpp"
 #include "storesep/core/error.hpp"
 #include "storesep/core/scalar.hpp"
 

@@ -22,7 +22,7 @@
 #include "storesep/core/state.hpp"
 #include "storesep/dynamics/mass_properties.hpp"
 #include "storesep/environment/flight_condition.hpp"
-#include "storesep/simulator/load_breakdown.hpp"
+#include "storesep/loads/load_breakdown.hpp"
 
 namespace storesep {
 

@@ -28,7 +28,7 @@
 #include "storesep/aero/no_aero.hpp"
 #include "storesep/aero/rate_damping.hpp"
 #include "storesep/aero/stability_derivatives.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/constraints/dof_hold.hpp"
 #include "storesep/dynamics/mass_properties.hpp"
 #include "storesep/ejectors/imposed_stroke.hpp"

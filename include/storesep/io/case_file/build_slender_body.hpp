@@ -32,7 +32,7 @@
 #include "storesep/aero/flowfield/uniform_flowfield.hpp"
 #include "storesep/aero/slender_body_aero.hpp"
 #include "storesep/aero/store_path_samples.hpp"
-#include "storesep/analysis/euler_angles.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/environment/flight_condition.hpp"
 #include "storesep/geometry/carriage_clearance.hpp"
 #include "storesep/geometry/store_geometry.hpp"

@@ -252,7 +252,7 @@ struct slender_body_spec {
 enum class aero_kind { none, constant, stability_derivatives, coefficient_history, grid_table, slender_body };
 enum class range_policy { clamp, error };
 
-/// CA, CY, CN, Cl, Cm, Cn (report 003 conventions, aero/coefficients.hpp).
+/// CA, CY, CN, Cl, Cm, Cn (report 003 conventions, loads/aero_coefficients.hpp).
 using coefficient_row = std::array<double, 6>;
 inline constexpr std::array<const char*, 6> coefficient_names{"CA", "CY", "CN", "Cl", "Cm", "Cn"};
 

@@ -9,7 +9,7 @@
 ///    (x aft, y starboard, z down; `frames::to_reporting` of the Flight-axis displacement, which
 ///    for a steady release is the displacement in W) [m or ft];
 ///  - phi, theta, psi: 3-2-1 Euler angles of the body axes in the Flight axes [deg]
-///    (analysis/euler_angles.hpp);
+///    (core/euler_angles.hpp);
 ///  - u, v, w: CG velocity relative to the Inertial axes, in body axes (report 003 B.4) [m/s or ft/s];
 ///  - p, q, r: body rates [deg/s].
 ///

@@ -4,7 +4,7 @@
 /// the loads by source, the aerodynamic coefficients, the airflow and the accelerations
 /// (the content of SIXDOF's COEFHST and VELHST files, report 003 appendix D).
 
-#include "storesep/aero/coefficients.hpp"
+#include "storesep/loads/aero_coefficients.hpp"
 #include "storesep/core/state.hpp"
 #include "storesep/dynamics/wrench.hpp"
 #include "storesep/environment/flight_condition.hpp"

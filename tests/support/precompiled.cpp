@@ -1,0 +1,1 @@
+// Compiles tests/support/precompiled.hpp once; every test executable reuses it.
