@@ -63,6 +63,16 @@ foreach(src IN LISTS compile_fail_sources)
            COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only ${compile_fail_includes} ${src})
   set_tests_properties("compile_fail: ${name}" PROPERTIES WILL_FAIL FALSE
                        PASS_REGULAR_EXPRESSION "${expected}")
+  # Its control twin: the same program with -DSTORESEP_COMPILE_FAIL_CONTROL (the one change that
+  # makes it right) must compile, so the test cannot pass on an unrelated error.
+  file(READ ${src} text)
+  if(NOT text MATCHES "STORESEP_COMPILE_FAIL_CONTROL")
+    message(FATAL_ERROR "${src}: a compile-fail test needs a control twin: an #ifdef STORESEP_COMPILE_FAIL_CONTROL "
+                        "branch that makes the program compile")
+  endif()
+  add_test(NAME "compile_fail: ${name} (control compiles)"
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -DSTORESEP_COMPILE_FAIL_CONTROL
+                   ${compile_fail_includes} ${src})
 endforeach()
 
 # The include direction of include/storesep/ (scripts/check_layers.sh), and a control that the
@@ -74,3 +84,25 @@ add_test(NAME "layers: the check fails on an include that runs up"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/support/layers_control.cmake)
 set_tests_properties("layers: the check fails on an include that runs up" PROPERTIES
                      PASS_REGULAR_EXPRESSION "core/frames.hpp:[0-9]+ includes storesep/simulator.hpp")
+
+# Every ```cpp block of README.md is a program: written to the build tree at configure time,
+# compiled against storesep::compiled and run, so the README's snippets cannot rot.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+file(READ ${PROJECT_SOURCE_DIR}/README.md readme_text)
+string(REPLACE ";" "<storesep-semicolon>" readme_text "${readme_text}")   # CMake lists split at ';'
+string(REGEX MATCHALL "```cpp\n[^`]*```" readme_snippets "${readme_text}")
+set(snippet_number 0)
+foreach(snippet IN LISTS readme_snippets)
+  math(EXPR snippet_number "${snippet_number} + 1")
+  string(REGEX REPLACE "^```cpp\n" "" snippet "${snippet}")
+  string(REGEX REPLACE "```$" "" snippet "${snippet}")
+  string(REPLACE "<storesep-semicolon>" ";" snippet "${snippet}")
+  set(snippet_file ${CMAKE_CURRENT_BINARY_DIR}/readme_snippets/readme_snippet_${snippet_number}.cpp)
+  file(CONFIGURE OUTPUT ${snippet_file} CONTENT "// README.md, cpp block ${snippet_number} (generated)\n${snippet}" @ONLY)
+  add_executable(storesep_readme_snippet_${snippet_number} ${snippet_file})
+  target_link_libraries(storesep_readme_snippet_${snippet_number} PRIVATE storesep::compiled storesep_warnings)
+  add_test(NAME "readme: snippet ${snippet_number}" COMMAND storesep_readme_snippet_${snippet_number})
+endforeach()
+if(snippet_number EQUAL 0)
+  message(FATAL_ERROR "README.md: no ```cpp block found for the README snippet tests")
+endif()

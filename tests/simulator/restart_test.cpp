@@ -320,7 +320,18 @@ TEST_CASE("Damaged or mismatched restart text is invalid_input",
   SECTION("truncated") {
     fails_with([&] { rk4().resume(rk4_text.substr(0, rk4_text.size() / 2), until(0.1)); },
                "restart.");
-    fails_with([&] { rk4().resume("", until(0.1)); }, "restart.t");
+    // Empty text has no format line (core/restart_archive.hpp): refused before any item.
+    fails_with([&] { rk4().resume("", until(0.1)); }, "restart.format_version");
+  }
+  SECTION("another format version, or none") {
+    const std::string first_line = std::string(io::restart_archive::format_tag) + " " +
+                                   std::to_string(io::restart_archive::format_version) + "\n";
+    REQUIRE(rk4_text.rfind(first_line, 0) == 0);
+    std::string other = rk4_text;
+    other.replace(0, first_line.size(), std::string(io::restart_archive::format_tag) + " " +
+                                            std::to_string(io::restart_archive::format_version + 1) + "\n");
+    fails_with([&] { rk4().resume(other, until(0.1)); }, "restart.format_version");
+    fails_with([&] { rk4().resume(rk4_text.substr(first_line.size()), until(0.1)); }, "restart.format_version");
   }
   SECTION("an item renamed") {
     std::string text = rk4_text;

@@ -94,11 +94,13 @@ TEST_CASE("Restored states with a bad quaternion and impossible counts are inval
   CHECK(field_of_error([&] { make().resume(with_tokens(text, "events", 0, 1, "1000000000"), rest); }) ==
         "restart.events");
 
-  // A string length beyond the text.
-  io::restart_archive ar("name 99999999999999 abc");
+  // A string length beyond the text (after the format line every restart text starts with).
+  const std::string format_line = std::string(io::restart_archive::format_tag) + " " +
+                                  std::to_string(io::restart_archive::format_version) + "\n";
+  io::restart_archive ar(format_line + "name 99999999999999 abc");
   std::string s;
   CHECK(field_of_error([&] { ar.string("name", s); }) == "restart.name");
-  io::restart_archive ok("name 3 abc");
+  io::restart_archive ok(format_line + "name 3 abc");
   ok.string("name", s);
   CHECK(s == "abc");
 }

@@ -8,8 +8,8 @@
 
 #include "storesep/core/error.hpp"
 #include "storesep/core/units.hpp"
-#include "storesep/dynamics/mass_properties.hpp"
-#include "storesep/environment/flight_condition.hpp"
+#include "storesep/dynamics/generic_store_mass_properties.hpp"
+#include "storesep/environment/generic_store_flight.hpp"
 
 namespace storesep::test {
 
@@ -24,24 +24,11 @@ std::string field_of_error(F&& f) {
   return "";
 }
 
-/// The WL/AD generic store (report 003 Table 1): 2000 lbf, Ixx 20, Iyy = Izz 360 slug ft²,
-/// CG 4.65 ft aft of the nose.
-inline mass_properties<double> generic_store() {
-  using namespace units;
-  const double m = lbf(2000.0) / standard_gravity;
-  return mass_properties<double>::from_products(m, slug_ft2(20), slug_ft2(360), slug_ft2(360), 0,
-                                                0, 0, Eigen::Vector3d(-feet(4.65), 0, 0));
-}
+/// The WL/AD generic store (report 003 Table 1), the library's factory.
+inline mass_properties<double> generic_store() { return generic_store_mass_properties<double>(); }
 
 /// Report 003 D.5 flight condition: M 0.95, V = 961.3 ft/s, rho = 0.0010292 slug/ft³.
-inline flight_condition<double> generic_flight() {
-  using namespace units;
-  flight_condition<double> f;
-  f.density = 0.0010292 * slug_per_foot3;
-  f.airspeed = feet(961.3);
-  f.speed_of_sound = f.airspeed / 0.95;
-  return f;
-}
+inline flight_condition<double> generic_flight() { return generic_store_flight<double>(); }
 
 /// Quaternions equal up to sign, within `tol` on every component.
 class quaternion_matcher : public Catch::MatcherBase<Eigen::Quaterniond> {

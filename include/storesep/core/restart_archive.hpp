@@ -9,7 +9,9 @@
 ///     ar.value("piston.active", active_);   // reads or writes, with the name checked on read
 ///   }
 ///
-/// Format: one item a line, `name value...`; strings as `name <length> <bytes>`.
+/// Format: a first line `storesep_restart <version>` (format_version below), then one item a
+/// line, `name value...`; strings as `name <length> <bytes>`. A reader refuses any other
+/// version before it reads an item: restart text is bound to the format that wrote it.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -29,10 +31,17 @@ class restart_archive {
  public:
   enum class mode { writing, reading };
 
-  /// An archive that writes into an internal buffer.
-  restart_archive() : mode_(mode::writing) {}
+  /// The restart format this build writes and reads. Raise it whenever the items a simulator
+  /// or a policy writes change in name, number or meaning.
+  static constexpr int format_version = 1;
+  static constexpr const char* format_tag = "storesep_restart";
+
+  /// An archive that writes into an internal buffer, starting with the format line.
+  restart_archive() : mode_(mode::writing) { out_ << format_tag << ' ' << format_version << '\n'; }
   /// An archive that reads the given text.
-  explicit restart_archive(std::string text) : mode_(mode::reading), in_(std::move(text)) {}
+  /// @throws invalid_input (`restart.format_version`) if the text does not start with this
+  ///         build's format line.
+  explicit restart_archive(std::string text) : mode_(mode::reading), in_(std::move(text)) { check_format(); }
 
   bool reading() const { return mode_ == mode::reading; }
   std::string text() const { return out_.str(); }
@@ -137,6 +146,19 @@ class restart_archive {
       if (negative_unsigned || !(is >> v) || is.peek() != std::char_traits<char>::eof())
         fail(last_.c_str(), "an integer, got '" + tok + "'");
     }
+  }
+  void check_format() {
+    std::string tag, version;
+    in_ >> tag >> version;
+    const std::string expected = std::string("a text that starts with '") + format_tag + " " +
+                                 std::to_string(format_version) + "' (the restart format of this build)";
+    if (tag != format_tag)
+      throw invalid_input("restart.format_version", tag.empty() ? std::string("no format line") : "'" + tag + "'",
+                          expected, "this is not storesep restart text, or it was written before restart "
+                                    "formats had versions (storesep 0.1)");
+    if (version != std::to_string(format_version))
+      throw invalid_input("restart.format_version", "'" + version + "'", expected,
+                          "the text was written by another storesep version: resume it with that version");
   }
   void expect(const char* name) {
     std::string tok;

@@ -14,8 +14,8 @@
 /// EFZ2B = −9600 (x rearward, z up).
 ///
 /// The points are given relative to the nose on the store axis, so the store's mass properties
-/// must use the nose as their reference point (`cg_from_reference_B` = (−4.65 ft, 0, 0), as
-/// `tests/support/helpers.hpp` does).
+/// must use the nose as their reference point (`cg_from_reference_B` = (−4.65 ft, 0, 0)), as
+/// `generic_store_mass_properties()` (dynamics/generic_store_mass_properties.hpp) does.
 
 #include "storesep/core/units.hpp"
 #include "storesep/ejectors/piston_ejector.hpp"
