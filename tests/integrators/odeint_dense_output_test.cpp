@@ -1,6 +1,6 @@
 // The dense-output adapter: interpolation order, the step as an upper bound, landing on the
 // end time.
-#include "odeint/odeint_problems.hpp"
+#include "integrators/odeint_problems.hpp"
 #include "support/validation_figure.hpp"
 
 using namespace storesep;

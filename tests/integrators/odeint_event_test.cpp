@@ -2,7 +2,7 @@
 // translation until the CG has moved the stroke length) is located to the engine's tolerance,
 // and the motion after the release is right, which it is only if the adapter restarts
 // correctly from the event (FSAL memory, dense-output state).
-#include "odeint/odeint_problems.hpp"
+#include "integrators/odeint_problems.hpp"
 #include "storesep/constraints/dof_hold.hpp"
 
 using namespace storesep;

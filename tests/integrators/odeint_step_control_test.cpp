@@ -1,7 +1,7 @@
 // Step control with odeint: storesep's error_controlled driving odeint's error steppers, and
 // odeint's own controlled steppers under stepping::odeint_step_control, on a torque-free
 // asymmetric body; restart files with an FSAL stepper.
-#include "odeint/odeint_problems.hpp"
+#include "integrators/odeint_problems.hpp"
 #include "support/validation_figure.hpp"
 
 using namespace storesep;

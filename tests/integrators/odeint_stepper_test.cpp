@@ -1,7 +1,7 @@
 // The Boost.Odeint adapters at fixed steps: traits, exactness on free fall (report 003 B.1),
 // order of convergence, agreement of odeint's RK4 with our classic_rk4, and the FSAL
 // derivative that is reused only when a step continues from where the last one ended.
-#include "odeint/odeint_problems.hpp"
+#include "integrators/odeint_problems.hpp"
 #include "support/validation_figure.hpp"
 
 using namespace storesep;
@@ -81,7 +81,7 @@ void check_exact(const fall_result& f) {
   CHECK(r.t == 0.5);
   // Every Runge–Kutta method of order >= 2 integrates p'' = g exactly (the solution is a
   // quadratic), and the dense output (order 4) interpolates it exactly: only round-off
-  // remains, about 4 eps |x| per step with |x| < 10 (as in tests/validation/free_fall_test).
+  // remains, about 4 eps |x| per step with |x| < 10 (as in tests/integrators/free_fall_test).
   const double tol = 4.0 * (static_cast<double>(r.accepted_steps) + 1.0) * 2.2e-16 * 10.0;
   INFO("steps " << r.accepted_steps << ", position error " << (r.state.p_WB_W - f.p_exact).norm());
   CHECK_THAT(Eigen::Vector3d(r.state.p_WB_W), test::is_close_to<3>(f.p_exact, tol));
