@@ -207,6 +207,14 @@ class simulator {
     hooks::initialise(constraint_, ctx);
     hooks::initialise(user_, ctx);
     hooks::initialise(controller_, ctx);
+    warnings_.clear();
+    auto warn = [&](const auto& policy) {
+      for (std::string& w : hooks::validity_warnings(policy, ctx)) warnings_.push_back(std::move(w));
+    };
+    warn(aero_);
+    warn(ejector_);
+    warn(constraint_);
+    warn(user_);
   }
 
   std::vector<event_ref> catalogue(const run_options& o) const {
@@ -522,6 +530,7 @@ class simulator {
     r.rejected_steps = rs_.rejected;
     r.rhs_evaluations = rs_.evaluations;
     r.events = rs_.events;
+    r.warnings = warnings_;
     return r;
   }
 
@@ -572,6 +581,7 @@ class simulator {
   user_loads_type user_;
   run_state rs_{};
   bool prescribing_ = false;  ///< the current step follows the ejector's prescribed motion
+  std::vector<std::string> warnings_;  ///< the policies' validity warnings for this run
 };
 
 }  // namespace storesep

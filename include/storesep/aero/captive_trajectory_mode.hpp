@@ -48,7 +48,7 @@
 
 #include "storesep/aero/concepts.hpp"
 #include "storesep/aero/rate_damping.hpp"
-#include "storesep/core/policy_hooks.hpp"
+#include "storesep/loads/forward_hooks.hpp"
 
 namespace storesep::aero {
 
@@ -75,39 +75,41 @@ rigid_body_state<Scalar> captive_rig_state(const rigid_body_state<Scalar>& x,
   return rig;
 }
 
-/// Correction (b) alone: `Model` read at the rig's steady pose. Forwards every hook of `Model`.
+/// Correction (b) alone: `Model` read at the rig's steady pose. Forwards every hook and the
+/// workspace of `Model` (loads/forward_hooks.hpp); it reads the airflow itself.
 template <class Scalar, class Model>
-class induced_incidence_correction {
+class induced_incidence_correction
+    : public forward_hooks<induced_incidence_correction<Scalar, Model>, Scalar> {
   static_assert(AeroModel<Model, Scalar>,
                 "induced_incidence_correction wraps an aero model: Model must satisfy AeroModel.");
 
  public:
   using policy_kind = aero_model_tag;
+  using workspace = workspace_t<Model>;
+  /// The rig's incidence comes from `load_query::airflow`.
+  static constexpr bool reads_airflow = true;
+  /// As `Model`: the outer `with_rate_damping` must not add damping to a model that has its own.
+  static constexpr bool includes_rate_damping = [] {
+    if constexpr (requires { Model::includes_rate_damping; })
+      return bool(Model::includes_rate_damping);
+    else
+      return false;
+  }();
+
   explicit induced_incidence_correction(Model inner) : inner_(std::move(inner)) {}
 
-  aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q) const {
+  aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q, workspace& ws) const {
     const rigid_body_state<Scalar> rig = captive_rig_state(q.state, q.airflow, q.flight);
     const store_airflow<Scalar> rig_air = compute_airflow(rig, q.flight);
     const load_query<Scalar> steady{q.t, rig, rig_air, q.flight, q.store, q.body_index, q.bodies};
-    return inner_.coefficients(steady);
+    return evaluate_coefficients(inner_, steady, ws);
   }
+  aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q) const {
+    workspace ws = make_workspace();
+    return coefficients(q, ws);
+  }
+  workspace make_workspace() const { return aero::make_workspace(inner_); }
   reference_geometry<Scalar> reference() const { return inner_.reference(); }
-
-  template <class Context>
-  void initialise(const Context& ctx) { hooks::initialise(inner_, ctx); }
-  void on_step_accepted(const Scalar& t, const rigid_body_state<Scalar>& x) {
-    hooks::on_step_accepted(inner_, t, x);
-  }
-  std::size_t event_count() const { return hooks::event_count(inner_); }
-  std::string_view event_name(std::size_t i) const { return hooks::event_name(inner_, i); }
-  Scalar event_function(std::size_t i, const Scalar& t, const rigid_body_state<Scalar>& x) const {
-    return hooks::event_function(inner_, i, t, x);
-  }
-  void on_event(std::size_t i, const Scalar& t, rigid_body_state<Scalar>& x) {
-    hooks::on_event(inner_, i, t, x);
-  }
-  template <class Archive>
-  void serialize_state(Archive& ar) { hooks::serialize_state(inner_, ar); }
 
   Model& inner() { return inner_; }
   const Model& inner() const { return inner_; }

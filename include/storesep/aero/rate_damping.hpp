@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "storesep/aero/concepts.hpp"
-#include "storesep/core/policy_hooks.hpp"
+#include "storesep/loads/forward_hooks.hpp"
 
 namespace storesep::aero {
 
@@ -21,9 +21,10 @@ struct damping_derivatives {
   Scalar Cnr = Scalar(0);  ///< yaw damping [1/rad]
 };
 
-/// `Model` plus rate damping. Satisfies AeroModel when `Model` does; forwards every hook.
+/// `Model` plus rate damping. Satisfies AeroModel when `Model` does; forwards every hook, the
+/// `reads_airflow` trait and the workspace of `Model` (loads/forward_hooks.hpp).
 template <class Scalar, class Model>
-class with_rate_damping {
+class with_rate_damping : public forward_hooks<with_rate_damping<Scalar, Model>, Scalar> {
   static constexpr bool inner_has_damping() {
     if constexpr (requires { Model::includes_rate_damping; })
       return Model::includes_rate_damping;
@@ -36,6 +37,10 @@ class with_rate_damping {
 
  public:
   using policy_kind = aero_model_tag;
+  using workspace = workspace_t<Model>;
+  /// The damping is added here: a second `with_rate_damping` around this one would count it twice.
+  static constexpr bool includes_rate_damping = true;
+
   with_rate_damping(Model inner, const damping_derivatives<Scalar>& d)
       : inner_(std::move(inner)), d_(d) {
     for (auto [name, v] : {std::pair{"Clp", d.Clp}, {"Cmq", d.Cmq}, {"Cnr", d.Cnr}})
@@ -43,8 +48,8 @@ class with_rate_damping {
               "a finite damping derivative [1/rad]");
   }
 
-  aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q) const {
-    aero_coefficients<Scalar> c = inner_.coefficients(q);
+  aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q, workspace& ws) const {
+    aero_coefficients<Scalar> c = evaluate_coefficients(inner_, q, ws);
     const Scalar V = q.flight.airspeed;
     if (value_of(V) > 0.0) {
       const Scalar k = inner_.reference().length / (Scalar(2) * V);
@@ -54,24 +59,12 @@ class with_rate_damping {
     }
     return c;
   }
+  aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q) const {
+    workspace ws = make_workspace();
+    return coefficients(q, ws);
+  }
+  workspace make_workspace() const { return aero::make_workspace(inner_); }
   reference_geometry<Scalar> reference() const { return inner_.reference(); }
-
-  // Every optional hook of the inner model is forwarded.
-  template <class Context>
-  void initialise(const Context& ctx) { hooks::initialise(inner_, ctx); }
-  void on_step_accepted(const Scalar& t, const rigid_body_state<Scalar>& x) {
-    hooks::on_step_accepted(inner_, t, x);
-  }
-  std::size_t event_count() const { return hooks::event_count(inner_); }
-  std::string_view event_name(std::size_t i) const { return hooks::event_name(inner_, i); }
-  Scalar event_function(std::size_t i, const Scalar& t, const rigid_body_state<Scalar>& x) const {
-    return hooks::event_function(inner_, i, t, x);
-  }
-  void on_event(std::size_t i, const Scalar& t, rigid_body_state<Scalar>& x) {
-    hooks::on_event(inner_, i, t, x);
-  }
-  template <class Archive>
-  void serialize_state(Archive& ar) { hooks::serialize_state(inner_, ar); }
 
   Model& inner() { return inner_; }
   const Model& inner() const { return inner_; }

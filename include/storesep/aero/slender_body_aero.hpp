@@ -32,9 +32,18 @@
 ///
 /// Cost: everything that does not depend on the state (stations, S, dS/dx, r, weights, fin
 /// geometry and interference factors) is built in the constructor; `coefficients` does no
-/// allocation (for `double`) and evaluates the flowfield once for all stations. It writes the
-/// station coordinates into a small mutable workspace: a model object is therefore not safe
-/// to evaluate from several threads at once (copy it per thread; copies share the flowfield).
+/// allocation (for `double`) and evaluates the flowfield once for all stations. The station
+/// coordinates and flowfield velocities go into a `workspace` (STYLE section 4) that the caller
+/// owns: the simulator's system holds one per trajectory (`aero/concepts.hpp`), so the model is
+/// immutable after construction and one model serves many trajectories on many threads. The
+/// one-argument `coefficients(q)` and `wrench(q)` use a workspace per thread.
+///
+/// Checks before the run (`initialise`): a subsonic freestream, and a flowfield computed for
+/// this flight's V∞ and, where the flowfield states them (`alpha()`, `sideslip()`), its α and β.
+/// Warnings for the run (`validity_warnings`, returned in `run_result::warnings`): a run that
+/// does not start at the carriage pose in an aircraft flowfield (the flowfield is placed around
+/// the carriage, so that is another problem), and the flowfield's own (critical Mach, found by
+/// argument-dependent lookup as `flowfield_validity_warnings(flowfield, mach)`).
 ///
 /// Scalar: the store side is templated (an AutoDiff scalar differentiates through the store's
 /// own motion); the flowfield is `double` and queried with `value_of` of the positions, so
@@ -44,7 +53,10 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -53,6 +65,7 @@
 #include "storesep/aero/concepts.hpp"
 #include "storesep/aero/flowfield/aircraft_axes.hpp"
 #include "storesep/aero/flowfield/concepts.hpp"
+#include "storesep/aero/flowfield/uniform_flowfield.hpp"
 #include "storesep/aero/store/fin_loads.hpp"
 #include "storesep/aero/store/slender_body.hpp"
 #include "storesep/aero/store/viscous_crossflow.hpp"
@@ -124,6 +137,21 @@ class slender_body_aero {
   /// Reads `load_query::airflow` (the store's air-relative velocity) in every call.
   static constexpr bool reads_airflow = true;
 
+  /// Scratch for one evaluation: the stations in A and the flowfield's velocities there, and
+  /// C_AW for the last α, β seen (recomputed only when they change).
+  struct workspace {
+    Eigen::Matrix3Xd points_A, velocities_A;
+    Eigen::Matrix3d C_AW = Eigen::Matrix3d::Identity();
+    double alpha = 0, beta = 0;
+  };
+  /// A workspace sized for this model's stations.
+  workspace make_workspace() const {
+    workspace ws;
+    ws.points_A.setZero(3, points_);
+    ws.velocities_A.setZero(3, points_);
+    return ws;
+  }
+
   /// @param geometry   body, fins, reference area and length (`store_geometry::validate`)
   /// @param axial_force_coefficient  CA (report 002's one input), referred to q_bar S_ref
   /// @param carriage   CG position and attitude at carriage in aircraft axes
@@ -161,10 +189,11 @@ class slender_body_aero {
   }
 
   /// Hook: the method is subsonic ("valid up to the critical speed", report 002), and the
-  /// flowfield must have been computed for this flight's airspeed.
-  /// @throws invalid_input for a supersonic freestream or a flowfield computed for another V∞.
-  template <class Context>
-  void initialise(const Context& ctx) {
+  /// flowfield must have been computed for this flight's airspeed and, where it states them,
+  /// its incidence and sideslip. Changes nothing (one model may serve several runs at once).
+  /// @throws invalid_input for a supersonic freestream or a flowfield computed for another V∞,
+  ///         α or β ("aero.flowfield.freestream_speed", "aero.flowfield.alpha", "aero.flowfield.sideslip").
+  void initialise(const run_context<Scalar>& ctx) const {
     const double M = value_of(ctx.flight.mach());
     require(M < 1.0, "flight.mach", M, "a subsonic freestream (M < 1)",
             "slender_body_aero is report 002's subsonic method");
@@ -172,15 +201,49 @@ class slender_body_aero {
     require(Vf == 0.0 || std::abs(Vf - V) <= 1e-6 * std::max(1.0, V), "aero.flowfield.freestream_speed", Vf,
             "the flight's airspeed " + detail::to_text(V) + " m/s (or 0 for no perturbation)",
             "evaluate the flowfield for this flight condition");
+    const auto& source = incidence_source(*flowfield_);
+    if constexpr (requires { { source.alpha() } -> std::convertible_to<double>;
+                             { source.sideslip() } -> std::convertible_to<double>; }) {
+      // The field is built from the flight's own α, β (case files: bit-equal); 1e-9 rad allows a
+      // round trip through degrees.
+      const double a = value_of(ctx.flight.angle_of_attack), b = value_of(ctx.flight.sideslip);
+      require(std::abs(source.alpha() - a) <= 1e-9, "aero.flowfield.alpha", source.alpha(),
+              "the flight's angle of attack " + detail::to_text(a) + " rad",
+              "evaluate the flowfield for this flight condition");
+      require(std::abs(source.sideslip() - b) <= 1e-9, "aero.flowfield.sideslip", source.sideslip(),
+              "the flight's sideslip " + detail::to_text(b) + " rad",
+              "evaluate the flowfield for this flight condition");
+    }
   }
 
-  aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q) const {
-    if (!(value_of(q.airflow.q_inf) > 0.0)) return {};
-    return coefficients_from_wrench(wrench(q), reference(), q.airflow.q_inf);
+  /// Hook: the run's validity warnings (see the file comment).
+  std::vector<std::string> validity_warnings(const run_context<Scalar>& ctx) const {
+    std::vector<std::string> out;
+    if constexpr (!std::is_same_v<Flowfield, uniform_flowfield>) {
+      if (auto w = start_pose_warning(ctx)) out.push_back(*w);
+    }
+    if constexpr (requires(const Flowfield& f) {
+                    { flowfield_validity_warnings(f, 0.5) } -> std::convertible_to<std::vector<std::string>>;
+                  }) {
+      for (std::string& w : flowfield_validity_warnings(*flowfield_, value_of(ctx.flight.mach())))
+        out.push_back(std::move(w));
+    }
+    return out;
   }
+
+  aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q, workspace& ws) const {
+    if (!(value_of(q.airflow.q_inf) > 0.0)) return {};
+    return coefficients_from_wrench(wrench(q, ws), reference(), q.airflow.q_inf);
+  }
+  /// The same with this thread's workspace.
+  aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q) const {
+    return coefficients(q, thread_workspace());
+  }
+  /// The aerodynamic wrench about the CG in body axes [N, N m], with this thread's workspace.
+  body_wrench<Scalar> wrench(const load_query<Scalar>& q) const { return wrench(q, thread_workspace()); }
 
   /// The aerodynamic wrench about the CG in body axes [N, N m] (what `coefficients` scales).
-  body_wrench<Scalar> wrench(const load_query<Scalar>& q) const {
+  body_wrench<Scalar> wrench(const load_query<Scalar>& q, workspace& ws) const {
     using std::sqrt;
     body_wrench<Scalar> out;
     const store_airflow<Scalar>& air = q.airflow;
@@ -197,7 +260,7 @@ class slender_body_aero {
 
     // 1. stations in A.
     const Eigen::Matrix3d& C_AW = aircraft_axes(value_of(q.flight.angle_of_attack),
-                                                value_of(q.flight.sideslip));
+                                                value_of(q.flight.sideslip), ws);
     Eigen::Matrix3d R_WB_d;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) R_WB_d(r, c) = value_of(R_WB(r, c));
@@ -208,25 +271,25 @@ class slender_body_aero {
     const Eigen::Vector3d nose_d(value_of(nose.x()), value_of(nose.y()), value_of(nose.z()));
     const std::size_t nb = stations_.size();
     for (std::size_t i = 0; i < nb; ++i)
-      points_A_.col(static_cast<Eigen::Index>(i)) =
+      ws.points_A.col(static_cast<Eigen::Index>(i)) =
           origin_A + M_AB * (nose_d - Eigen::Vector3d(stations_.x[i], 0, 0));
-    points_A_.col(static_cast<Eigen::Index>(nb)) =
+    ws.points_A.col(static_cast<Eigen::Index>(nb)) =
         origin_A + M_AB * (nose_d - Eigen::Vector3d(stations_.apparent_mass_end, 0, 0));
-    points_A_.col(static_cast<Eigen::Index>(nb + 1)) =
+    ws.points_A.col(static_cast<Eigen::Index>(nb + 1)) =
         origin_A + M_AB * (nose_d - Eigen::Vector3d(stations_.base, 0, 0));
     Eigen::Index col = static_cast<Eigen::Index>(nb + 2);
     for (const store::fin_set_aero& fs : fins_)
       for (const store::fin_panel& p : fs.panels)
-        points_A_.col(col++) =
+        ws.points_A.col(col++) =
             origin_A + M_AB * (nose_d + Eigen::Vector3d(-fs.control_point_station,
                                                         fs.control_point_radius * p.span_y,
                                                         fs.control_point_radius * p.span_z));
 
     // 2. the flowfield, once for all stations; into body axes.
-    flowfield_->perturbation_velocities(points_A_, velocities_A_);
+    flowfield_->perturbation_velocities(ws.points_A, ws.velocities_A);
     const mat3<Scalar> R_BA = R_WB.transpose() * C_AW.transpose().template cast<Scalar>();
     auto perturbation_B = [&](Eigen::Index i) -> vec3<Scalar> {
-      return R_BA * velocities_A_.col(i).template cast<Scalar>();
+      return R_BA * ws.velocities_A.col(i).template cast<Scalar>();
     };
     auto at_axis = [&](double xi) {
       return vec3<Scalar>(nose.x() - Scalar(xi), nose.y(), nose.z());
@@ -345,8 +408,9 @@ class slender_body_aero {
     Eigen::Matrix3d R_WB;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) R_WB(r, c) = value_of(q.state.q_WB.toRotationMatrix()(r, c));
-    const Eigen::Matrix3d& C_AW = aircraft_axes(value_of(q.flight.angle_of_attack),
-                                                value_of(q.flight.sideslip));
+    workspace axes;  // C_AW only (no stations): no allocation
+    const Eigen::Matrix3d C_AW = aircraft_axes(value_of(q.flight.angle_of_attack),
+                                               value_of(q.flight.sideslip), axes);
     const Eigen::Vector3d p_WB_W(value_of(q.state.p_WB_W.x()), value_of(q.state.p_WB_W.y()),
                                  value_of(q.state.p_WB_W.z()));
     auto sample = [&](double xi, Eigen::Vector2d& c, Eigen::Vector2d& f) {
@@ -392,7 +456,7 @@ class slender_body_aero {
   /// η used by the viscous crossflow.
   double crossflow_eta() const { return eta_; }
   /// Number of points the flowfield is evaluated at per query.
-  std::size_t flowfield_points() const { return static_cast<std::size_t>(points_A_.cols()); }
+  std::size_t flowfield_points() const { return static_cast<std::size_t>(points_); }
 
  private:
   void build() {
@@ -409,19 +473,57 @@ class slender_body_aero {
     eta_ = std::isnan(options_.viscous.eta)
                ? store::crossflow_drag_proportionality(geometry_.body.fineness_ratio())
                : options_.viscous.eta;
-    const auto n = static_cast<Eigen::Index>(stations_.size() + 2 + panels);
-    points_A_.setZero(3, n);
-    velocities_A_.setZero(3, n);
+    points_ = static_cast<Eigen::Index>(stations_.size() + 2 + panels);
   }
 
   /// C_AW for the aircraft's α, β, recomputed only when they change.
-  const Eigen::Matrix3d& aircraft_axes(double alpha, double beta) const {
-    if (!(alpha == cached_alpha_ && beta == cached_beta_)) {
-      C_AW_ = aircraft_from_flight_path(alpha, beta);
-      cached_alpha_ = alpha;
-      cached_beta_ = beta;
+  static const Eigen::Matrix3d& aircraft_axes(double alpha, double beta, workspace& ws) {
+    if (!(alpha == ws.alpha && beta == ws.beta)) {
+      ws.C_AW = aircraft_from_flight_path(alpha, beta);
+      ws.alpha = alpha;
+      ws.beta = beta;
     }
-    return C_AW_;
+    return ws.C_AW;
+  }
+
+  /// This thread's workspace for the one-argument calls, sized for this model, its C_AW cache
+  /// as a fresh workspace's (so a call gives what it gives with a new workspace).
+  workspace& thread_workspace() const {
+    static thread_local workspace ws;
+    if (ws.points_A.cols() != points_) ws = make_workspace();
+    ws.C_AW.setIdentity();
+    ws.alpha = ws.beta = 0;
+    return ws;
+  }
+
+  /// The flowfield that states the α and β it was computed for (a grid's direct field).
+  template <class F>
+  static const auto& incidence_source(const F& f) {
+    if constexpr (requires { f.direct(); })
+      return incidence_source(f.direct());
+    else
+      return f;
+  }
+
+  /// A run that starts away from the carriage pose in an aircraft flowfield (1 µm, 1 µrad).
+  std::optional<std::string> start_pose_warning(const run_context<Scalar>& ctx) const {
+    const rigid_body_state<Scalar> c = carriage_.carriage_state(ctx.flight);
+    const Eigen::Vector3d dp(value_of(ctx.carriage.p_WB_W.x() - c.p_WB_W.x()),
+                             value_of(ctx.carriage.p_WB_W.y() - c.p_WB_W.y()),
+                             value_of(ctx.carriage.p_WB_W.z() - c.p_WB_W.z()));
+    const Eigen::Quaterniond q0(value_of(ctx.carriage.q_WB.w()), value_of(ctx.carriage.q_WB.x()),
+                                value_of(ctx.carriage.q_WB.y()), value_of(ctx.carriage.q_WB.z()));
+    const Eigen::Quaterniond qc(value_of(c.q_WB.w()), value_of(c.q_WB.x()), value_of(c.q_WB.y()),
+                                value_of(c.q_WB.z()));
+    const double angle = q0.angularDistance(qc);
+    if (!(dp.norm() > 1e-6 || angle > 1e-6)) return std::nullopt;
+    std::ostringstream os;
+    os.precision(6);
+    os << "the run starts " << dp.norm() << " m and " << angle
+       << " rad away from the carriage pose of aero.carriage (CG at W's origin, q_WB = "
+          "carriage_placement::carriage_state(flight)): the aircraft flowfield is placed around "
+          "the carriage, so this is a different problem; start from the carriage state";
+    return os.str();
   }
 
   geometry::store_geometry geometry_;
@@ -434,10 +536,7 @@ class slender_body_aero {
   store::body_stations stations_;
   std::vector<store::fin_set_aero> fins_;
 
-  // Workspace (not thread-safe; see the file comment).
-  mutable Eigen::Matrix3Xd points_A_, velocities_A_;
-  mutable Eigen::Matrix3d C_AW_ = Eigen::Matrix3d::Identity();
-  mutable double cached_alpha_ = 0, cached_beta_ = 0;
+  Eigen::Index points_ = 0;  ///< flowfield points per query (columns of a workspace)
 };
 
 }  // namespace storesep::aero

@@ -3,65 +3,60 @@
 /// Type erasure for the io layer: the case-file runner chooses an aero model and an ejector at
 /// run time, and would otherwise need a compiled simulator for every combination. `any_aero_model`
 /// and `any_ejector` hold any policy of their kind behind one virtual call per use and forward
-/// every optional hook (`core/policy_hooks.hpp`). Library code and hot loops use the concrete
+/// every optional hook (`core/policy_hooks.hpp`), the held model's workspace, and `reads_airflow`
+/// as a run-time property of what they hold (`loads/forward_hooks.hpp`): a case without aero
+/// skips the airflow in every derivative call, as a compiled one does. Library code and hot loops use the concrete
 /// policies; these wrappers are for programs that read their configuration (STYLE section 6:
 /// runtime polymorphism only at the io layer). Value semantics: copies clone the policy.
 
+#include <any>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "storesep/aero/concepts.hpp"
 #include "storesep/core/policy_hooks.hpp"
 #include "storesep/ejectors/concepts.hpp"
 #include "storesep/core/restart_archive.hpp"
+#include "storesep/loads/forward_hooks.hpp"
 #include "storesep/loads/run_context.hpp"
 
 namespace storesep::io {
 
 namespace detail {
 
-/// The optional hooks every erased policy forwards.
+/// The optional hooks and the `reads_airflow` trait every erased policy forwards, as virtuals
+/// that `forward_hooks` (loads/forward_hooks.hpp) implements for the held policy.
 template <class Scalar>
 struct erased_hooks {
   virtual ~erased_hooks() = default;
   virtual void initialise(const run_context<Scalar>& ctx) = 0;
   virtual void adjust_initial_state(rigid_body_state<Scalar>& x) = 0;
+  virtual std::vector<std::string> validity_warnings(const run_context<Scalar>& ctx) const = 0;
   virtual void on_step_accepted(const Scalar& t, const rigid_body_state<Scalar>& x) = 0;
   virtual std::size_t event_count() const = 0;
   virtual std::string_view event_name(std::size_t i) const = 0;
   virtual Scalar event_function(std::size_t i, const Scalar& t, const rigid_body_state<Scalar>& x) const = 0;
   virtual void on_event(std::size_t i, const Scalar& t, rigid_body_state<Scalar>& x) = 0;
   virtual void serialize_state(restart_archive& ar) = 0;
+  virtual bool reads_airflow() const = 0;
 };
 
 /// Implements `erased_hooks` (declared in `Interface`) for a concrete policy `P`.
 template <class Scalar, class Interface, class P>
-struct hooks_model : Interface {
+struct hooks_model : forward_hooks<hooks_model<Scalar, Interface, P>, Scalar, Interface> {
   explicit hooks_model(P p) : policy(std::move(p)) {}
-  void initialise(const run_context<Scalar>& ctx) override { hooks::initialise(policy, ctx); }
-  void adjust_initial_state(rigid_body_state<Scalar>& x) override {
-    hooks::adjust_initial_state(policy, x);
-  }
-  void on_step_accepted(const Scalar& t, const rigid_body_state<Scalar>& x) override {
-    hooks::on_step_accepted(policy, t, x);
-  }
-  std::size_t event_count() const override { return hooks::event_count(policy); }
-  std::string_view event_name(std::size_t i) const override { return hooks::event_name(policy, i); }
-  Scalar event_function(std::size_t i, const Scalar& t, const rigid_body_state<Scalar>& x) const override {
-    return hooks::event_function(policy, i, t, x);
-  }
-  void on_event(std::size_t i, const Scalar& t, rigid_body_state<Scalar>& x) override {
-    hooks::on_event(policy, i, t, x);
-  }
-  void serialize_state(restart_archive& ar) override { hooks::serialize_state(policy, ar); }
+  P& inner() { return policy; }
+  const P& inner() const { return policy; }
   P policy;
 };
 
-/// Shared value-semantics shell: owns an `Interface` and forwards the hooks.
+/// Shared value-semantics shell: owns an `Interface` and forwards the hooks to it.
 template <class Scalar, class Interface>
-class erased_holder {
+class erased_holder : public forward_hooks<erased_holder<Scalar, Interface>, Scalar> {
  public:
   erased_holder() = default;
   erased_holder(const erased_holder& o) : impl_(o.impl_ ? o.impl_->clone() : nullptr) {}
@@ -72,31 +67,24 @@ class erased_holder {
   }
   erased_holder& operator=(erased_holder&&) noexcept = default;
 
-  void initialise(const run_context<Scalar>& ctx) { impl_->initialise(ctx); }
-  void adjust_initial_state(rigid_body_state<Scalar>& x) { impl_->adjust_initial_state(x); }
-  void on_step_accepted(const Scalar& t, const rigid_body_state<Scalar>& x) {
-    impl_->on_step_accepted(t, x);
-  }
-  std::size_t event_count() const { return impl_->event_count(); }
-  std::string_view event_name(std::size_t i) const { return impl_->event_name(i); }
-  Scalar event_function(std::size_t i, const Scalar& t, const rigid_body_state<Scalar>& x) const {
-    return impl_->event_function(i, t, x);
-  }
-  void on_event(std::size_t i, const Scalar& t, rigid_body_state<Scalar>& x) {
-    impl_->on_event(i, t, x);
-  }
-  void serialize_state(restart_archive& ar) { impl_->serialize_state(ar); }
   bool has_value() const { return impl_ != nullptr; }
 
  protected:
   explicit erased_holder(std::unique_ptr<Interface> impl) : impl_(std::move(impl)) {}
   std::unique_ptr<Interface> impl_;
+
+ private:
+  friend class forward_hooks<erased_holder<Scalar, Interface>, Scalar>;
+  Interface& inner() { return *impl_; }
+  const Interface& inner() const { return *impl_; }
 };
 
 template <class Scalar>
 struct aero_interface : erased_hooks<Scalar> {
   virtual std::unique_ptr<aero_interface> clone() const = 0;
   virtual aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q) const = 0;
+  virtual aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q, std::any& ws) const = 0;
+  virtual std::any make_workspace() const = 0;
   virtual reference_geometry<Scalar> reference() const = 0;
 };
 
@@ -123,6 +111,18 @@ class any_aero_model : public detail::erased_holder<Scalar, detail::aero_interfa
     aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q) const override {
       return this->policy.coefficients(q);
     }
+    aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q, std::any& ws) const override {
+      if constexpr (aero::has_workspace<M>())
+        return this->policy.coefficients(q, std::any_cast<aero::workspace_t<M>&>(ws));
+      else
+        return this->policy.coefficients(q);
+    }
+    std::any make_workspace() const override {
+      if constexpr (aero::has_workspace<M>())
+        return std::any(aero::make_workspace(this->policy));
+      else
+        return std::any();
+    }
     reference_geometry<Scalar> reference() const override { return this->policy.reference(); }
   };
 
@@ -134,9 +134,17 @@ class any_aero_model : public detail::erased_holder<Scalar, detail::aero_interfa
   any_aero_model(M m)  // NOLINT: implicit by design, like std::function
       : detail::erased_holder<Scalar, interface>(std::make_unique<model<M>>(std::move(m))) {}
 
+  /// The held model's workspace (empty for a model without one); `std::any` keeps the holder's
+  /// value semantics.
+  using workspace = std::any;
+
   aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q) const {
     return this->impl_->coefficients(q);
   }
+  aero_coefficients<Scalar> coefficients(const load_query<Scalar>& q, workspace& ws) const {
+    return this->impl_->coefficients(q, ws);
+  }
+  workspace make_workspace() const { return this->impl_->make_workspace(); }
   reference_geometry<Scalar> reference() const { return this->impl_->reference(); }
 };
 

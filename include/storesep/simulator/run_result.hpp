@@ -44,6 +44,10 @@ struct run_result {
   std::size_t rejected_steps = 0;
   std::size_t rhs_evaluations = 0;          ///< load evaluations by the integrator
   std::vector<event_record> events;         ///< in the order they happened
+  /// Validity warnings of the policies for this run (the `validity_warnings` hook, e.g. a
+  /// flight above the aircraft flowfield's critical Mach, or a run that does not start at the
+  /// carriage pose): the results are outside a model's validity, or answer another problem.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace storesep

@@ -15,10 +15,14 @@
 /// - `requires_self_adapting`: wraps an integrator that adapts its own step (odeint controlled);
 /// - `needs_loads`: the attempt carries the load breakdown at its end state (costs one
 ///   evaluation per attempt; Q(t)-based controllers use the coefficients).
+/// A trait that is not a `static constexpr bool`, or a near miss of a trait's name
+/// (`need_loads`, `requires_loads`, ...), does not compile (`detail::check_controller_traits`).
 
 #include <concepts>
+#include <type_traits>
 
 #include "storesep/core/concepts.hpp"
+#include "storesep/core/policy_hooks.hpp"
 #include "storesep/core/state.hpp"
 #include "storesep/dynamics/mass_properties.hpp"
 #include "storesep/environment/flight_condition.hpp"
@@ -72,27 +76,77 @@ template <class C, class Scalar>
 concept TimeStepController = DeclaredTimeStepController<C> && ProposesAndJudgesSteps<C, Scalar>;
 
 namespace detail {
+
+namespace controller_probes {
+STORESEP_MEMBER_PROBE(needs_loads)
+STORESEP_MEMBER_PROBE(requires_error_estimate)
+STORESEP_MEMBER_PROBE(requires_self_adapting)
+// Near misses: a controller that has one meant a trait and would silently go without it (a
+// Q(t) controller without `needs_loads` gets a null `loads_after`).
+STORESEP_MEMBER_PROBE(need_loads)
+STORESEP_MEMBER_PROBE(needs_load)
+STORESEP_MEMBER_PROBE(requires_loads)
+STORESEP_MEMBER_PROBE(require_loads)
+STORESEP_MEMBER_PROBE(wants_loads)
+STORESEP_MEMBER_PROBE(uses_loads)
+STORESEP_MEMBER_PROBE(needs_loads_after)
+STORESEP_MEMBER_PROBE(require_error_estimate)
+STORESEP_MEMBER_PROBE(requires_error_estimates)
+STORESEP_MEMBER_PROBE(needs_error_estimate)
+STORESEP_MEMBER_PROBE(require_self_adapting)
+STORESEP_MEMBER_PROBE(requires_self_adaptive)
+STORESEP_MEMBER_PROBE(requires_adaptive)
+}  // namespace controller_probes
+
+/// A controller's traits are spelt as the table above says and are `static constexpr bool`.
 template <class C>
-constexpr bool controller_needs_loads() {
-  if constexpr (requires { C::needs_loads; })
-    return C::needs_loads;
-  else
-    return false;
+constexpr bool check_controller_traits() {
+  namespace p = controller_probes;
+  static_assert(!hooks::detail::names_any<C, p::names_need_loads, p::names_needs_load,
+                                          p::names_requires_loads, p::names_require_loads,
+                                          p::names_wants_loads, p::names_uses_loads,
+                                          p::names_needs_loads_after>(),
+                "a time-step controller has `need_loads`, `needs_load`, `requires_loads` or a "
+                "similar name, which the engine never reads: the trait is spelt `static constexpr "
+                "bool needs_loads = true;` (the attempts then carry `loads_after`).");
+  static_assert(!hooks::detail::names_any<C, p::names_require_error_estimate,
+                                          p::names_requires_error_estimates,
+                                          p::names_needs_error_estimate>(),
+                "a time-step controller has `require_error_estimate`, `requires_error_estimates` "
+                "or `needs_error_estimate`, which the engine never reads: the trait is spelt "
+                "`static constexpr bool requires_error_estimate = true;`.");
+  static_assert(!hooks::detail::names_any<C, p::names_require_self_adapting,
+                                          p::names_requires_self_adaptive,
+                                          p::names_requires_adaptive>(),
+                "a time-step controller has `require_self_adapting` or `requires_self_adaptive`, "
+                "which the engine never reads: the trait is spelt `static constexpr bool "
+                "requires_self_adapting = true;`.");
+  return true;
 }
-template <class C>
-constexpr bool controller_requires_error_estimate() {
-  if constexpr (requires { C::requires_error_estimate; })
-    return C::requires_error_estimate;
-  else
-    return false;
-}
-template <class C>
-constexpr bool controller_requires_self_adapting() {
-  if constexpr (requires { C::requires_self_adapting; })
-    return C::requires_self_adapting;
-  else
-    return false;
-}
+
+/// The trait `C::name` when C has a member of that name, which must be a `static constexpr bool`.
+#define STORESEP_CONTROLLER_TRAIT(name)                                                        \
+  template <class C>                                                                           \
+  constexpr bool controller_##name() {                                                         \
+    check_controller_traits<C>();                                                              \
+    if constexpr (requires { C::name; }) {                                                     \
+      static_assert(std::is_same_v<decltype(C::name), const bool> &&                           \
+                        requires { typename std::bool_constant<C::name>; },                    \
+                    "a time-step controller's `" #name "` must be `static constexpr bool " #name \
+                    " = ...;`.");                                                              \
+      return C::name;                                                                          \
+    } else {                                                                                   \
+      static_assert(!hooks::names<C, controller_probes::names_##name>(),                       \
+                    "a time-step controller's `" #name "` must be `static constexpr bool " #name \
+                    " = ...;`.");                                                              \
+      return false;                                                                            \
+    }                                                                                          \
+  }
+STORESEP_CONTROLLER_TRAIT(needs_loads)
+STORESEP_CONTROLLER_TRAIT(requires_error_estimate)
+STORESEP_CONTROLLER_TRAIT(requires_self_adapting)
+#undef STORESEP_CONTROLLER_TRAIT
+
 }  // namespace detail
 
 }  // namespace storesep

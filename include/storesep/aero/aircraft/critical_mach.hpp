@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "storesep/aero/aircraft/aircraft_flowfield.hpp"
+#include "storesep/aero/aircraft/flowfield_grid.hpp"
 
 namespace storesep::aero::aircraft {
 
@@ -138,6 +139,20 @@ inline std::optional<std::string> compressibility_warning(const critical_mach_es
         "to the critical speed) is outside its validity; results at this Mach number are "
         "indicative only";
   return os.str();
+}
+
+/// The flowfield's validity warnings at Mach `mach` (the compressibility warning): what
+/// `slender_body_aero` returns in `run_result::warnings`, found by argument-dependent lookup.
+inline std::vector<std::string> flowfield_validity_warnings(const aircraft_flowfield& f, double mach) {
+  std::vector<std::string> out;
+  if (auto w = compressibility_warning(estimate_critical_mach(f), mach)) out.push_back(*w);
+  return out;
+}
+/// The same for a grid: its direct flowfield's.
+template <class Direct>
+auto flowfield_validity_warnings(const flowfield_grid<Direct>& g, double mach)
+    -> decltype(flowfield_validity_warnings(g.direct(), mach)) {
+  return flowfield_validity_warnings(g.direct(), mach);
 }
 
 }  // namespace storesep::aero::aircraft
