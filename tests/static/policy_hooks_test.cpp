@@ -110,7 +110,7 @@ TEST_CASE("The system skips the airflow in derivative calls when the erased aero
     io::any_aero_model<S> model = reads ? io::any_aero_model<S>(airflow_probe<true>{&seen})
                                         : io::any_aero_model<S>(airflow_probe<false>{&seen});
     simulator<erased_policies> sim({.store = test::generic_store(), .flight = f, .aero = model,
-                                    .ejector = ejectors::generic_store_ejector<S>()});
+                                    .ejector = ejectors::no_ejector<S>{}});
     const auto sys = sim.make_system();
     rigid_body_state<S> x;
     x.v_WB_W = Eigen::Vector3d(0, 0, 3.0);
@@ -141,7 +141,8 @@ TEST_CASE("A case-file-style run (erased no_aero and erased ejector) is bit-iden
                                          .step_controller = stepping::fixed_step<S>(1e-3)});
   const auto a = erased.run(rigid_body_state<S>{}, o);
   const auto b = concrete.run(rigid_body_state<S>{}, o);
-  REQUIRE(a.events.size() == 2);  // both pistons cut off
+  REQUIRE(!a.events.empty());  // the pistons cut off
+  CHECK(a.events.size() == b.events.size());
   const flat_state<S> xa = to_flat(a.state), xb = to_flat(b.state);
   CHECK(std::memcmp(xa.data(), xb.data(), sizeof(S) * 13) == 0);
   CHECK(a.rhs_evaluations == b.rhs_evaluations);

@@ -432,3 +432,8 @@ class aircraft_model {
 };
 
 }  // namespace storesep::aero::aircraft
+
+// The flowfield's validity warnings (`flowfield_validity_warnings`, found by argument-dependent
+// lookup from slender_body_aero) wherever an aircraft_flowfield is: every translation unit
+// sees the same overloads.
+#include "storesep/aero/aircraft/critical_mach.hpp"

@@ -142,7 +142,8 @@ inline std::optional<std::string> compressibility_warning(const critical_mach_es
 }
 
 /// The flowfield's validity warnings at Mach `mach` (the compressibility warning): what
-/// `slender_body_aero` returns in `run_result::warnings`, found by argument-dependent lookup.
+/// `slender_body_aero` returns in `run_result::warnings`, found by argument-dependent lookup
+/// (aircraft_flowfield.hpp includes this file, so every user of the flowfield sees it).
 inline std::vector<std::string> flowfield_validity_warnings(const aircraft_flowfield& f, double mach) {
   std::vector<std::string> out;
   if (auto w = compressibility_warning(estimate_critical_mach(f), mach)) out.push_back(*w);
