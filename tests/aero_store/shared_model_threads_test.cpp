@@ -4,7 +4,8 @@
 // bit for bit, every recorded state: any scratch shared between the threads would mix the
 // stations of one store into the other's loads and change the trajectories.
 // Checked once under ThreadSanitizer as well (a data race there is a failure even when the
-// numbers happen to agree).
+// numbers happen to agree); with -DSTORESEP_TEST_SHARED_SCRATCH both trajectories share one
+// scratch, and ThreadSanitizer reports the race (the control that the test can fail).
 #include <cstring>
 #include <numbers>
 #include <thread>
@@ -33,7 +34,15 @@ class shared_model : public forward_hooks<shared_model, double> {
   shared_model() = default;
   explicit shared_model(const model_t& m) : model_(&m) {}
   aero_coefficients<double> coefficients(const load_query<double>& q, workspace& ws) const {
+#ifdef STORESEP_TEST_SHARED_SCRATCH
+    // Control: one scratch for every trajectory, as the model's mutable members were before;
+    // the threaded runs then race (ThreadSanitizer) and mix their stations.
+    static workspace shared = model_->make_workspace();
+    (void)ws;
+    return model_->coefficients(q, shared);
+#else
     return model_->coefficients(q, ws);
+#endif
   }
   aero_coefficients<double> coefficients(const load_query<double>& q) const { return model_->coefficients(q); }
   workspace make_workspace() const { return model_->make_workspace(); }

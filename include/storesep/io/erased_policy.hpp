@@ -5,9 +5,10 @@
 /// and `any_ejector` hold any policy of their kind behind one virtual call per use and forward
 /// every optional hook (`core/policy_hooks.hpp`), the held model's workspace, and `reads_airflow`
 /// as a run-time property of what they hold (`loads/forward_hooks.hpp`): a case without aero
-/// skips the airflow in every derivative call, as a compiled one does. Library code and hot loops use the concrete
-/// policies; these wrappers are for programs that read their configuration (STYLE section 6:
-/// runtime polymorphism only at the io layer). Value semantics: copies clone the policy.
+/// skips the airflow in every derivative call, as a compiled one does. Library code and hot
+/// loops use the concrete policies; these wrappers are for programs that read their
+/// configuration (STYLE section 6: runtime polymorphism only at the io layer). Value
+/// semantics: copies clone the policy.
 
 #include <any>
 #include <memory>
