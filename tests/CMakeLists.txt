@@ -25,7 +25,7 @@ target_precompile_headers(storesep_test_pch PRIVATE support/precompiled.hpp)
 file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS test_dirs)
   if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir} OR dir STREQUAL "support" OR dir STREQUAL "compile_fail"
-     OR dir STREQUAL "fuzz")
+     OR dir STREQUAL "fuzz" OR dir STREQUAL "header_only_check")
     continue()
   endif()
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
@@ -74,3 +74,13 @@ add_test(NAME "layers: the check fails on an include that runs up"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/support/layers_control.cmake)
 set_tests_properties("layers: the check fails on an include that runs up" PROPERTIES
                      PASS_REGULAR_EXPRESSION "core/frames.hpp:[0-9]+ includes storesep/simulator.hpp")
+
+# The header-only form (include/storesep/core/config.hpp): two translation units that include
+# every header with an implementation file (header_only_check/headers.hpp), linked without
+# storesep::compiled: a definition that is not `inline` fails to link; the program then checks a
+# small vortex lattice (header_only_check/a.cpp).
+add_executable(storesep_header_only_check header_only_check/a.cpp header_only_check/b.cpp)
+target_link_libraries(storesep_header_only_check PRIVATE storesep::storesep nlohmann_json::nlohmann_json
+                                                         storesep_warnings)
+add_test(NAME "header_only: two translation units link and evaluate a vortex lattice"
+         COMMAND storesep_header_only_check)

@@ -12,3 +12,24 @@
 #endif
 
 // One line per implementation file; src/*.cpp include the same files.
+
+// aero/aircraft, geometry (compiled-aircraft)
+#include "storesep/aero/aircraft/impl/aircraft_configuration.ipp"
+#include "storesep/aero/aircraft/impl/body_sources.ipp"
+#include "storesep/aero/aircraft/impl/compressibility.ipp"
+#include "storesep/aero/aircraft/impl/lattice_mesh.ipp"
+#include "storesep/aero/aircraft/impl/thickness_sources.ipp"
+#include "storesep/aero/aircraft/impl/vortex_lattice.ipp"
+#include "storesep/aero/aircraft/impl/wlad_configuration.ipp"
+#include "storesep/aero/aircraft/impl/aircraft_flowfield.ipp"
+#include "storesep/aero/aircraft/impl/critical_mach.ipp"
+#include "storesep/aero/aircraft/impl/flowfield_grid.ipp"
+#include "storesep/aero/impl/store_path_samples.ipp"
+#include "storesep/geometry/impl/airfoil_section.ipp"
+#include "storesep/geometry/impl/body_of_revolution.ipp"
+#include "storesep/geometry/impl/carriage_clearance.ipp"
+#include "storesep/geometry/impl/ejector_rack.ipp"
+#include "storesep/geometry/impl/fin_set.ipp"
+#include "storesep/geometry/impl/lifting_surface.ipp"
+#include "storesep/geometry/impl/placed_body.ipp"
+#include "storesep/geometry/impl/store_geometry.ipp"

@@ -20,6 +20,7 @@
 
 #include "storesep/aero/aircraft/flowfield_grid.hpp"
 #include "storesep/aero/slender_body_aero.hpp"
+#include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
 
 namespace storesep::aero {
@@ -54,40 +55,12 @@ Eigen::Matrix3Xd store_load_points(const Model& model, double cg_from_nose, cons
 
 namespace detail {
 /// The radical inverse of i in `base` (the Halton sequence's coordinate), in [0, 1).
-inline double radical_inverse(unsigned i, unsigned base) {
-  double f = 1.0, r = 0.0;
-  for (; i > 0; i /= base) {
-    f /= base;
-    r += f * (i % base);
-  }
-  return r;
-}
+STORESEP_DECL double radical_inverse(unsigned i, unsigned base);
 }  // namespace detail
 
 /// `poses` poses over the path (see the file comment): the CG in A and R_AB of each.
-inline std::vector<std::pair<Eigen::Vector3d, Eigen::Matrix3d>> store_path_poses(
-    const carriage_placement& carriage, const store_path_extent& e, int poses) {
-  require(poses >= 1, "grid.path_poses", poses, "at least 1 pose");
-  require(std::isfinite(e.max_angle) && e.max_angle >= 0.0 && e.max_angle < 1.5, "grid.max_angle", e.max_angle,
-          "an attitude half-range in [0, 86 deg)");
-  std::vector<std::pair<Eigen::Vector3d, Eigen::Matrix3d>> out;
-  const Eigen::Matrix3d R0 = carriage.attitude_AB.toRotationMatrix();
-  for (int n = 0; n < poses; ++n) {
-    const auto i = static_cast<unsigned>(n);
-    auto h = [&](unsigned base) { return n == 0 ? 0.5 : detail::radical_inverse(i, base); };
-    const double drop = n == 0 ? 0.0 : e.drop_distance * h(5) * h(5);
-    const Eigen::Vector3d cg = carriage.cg_A + Eigen::Vector3d(n == 0 ? 0.0 : -e.aft_drift * h(2),
-                                                               e.lateral_half_width * (2 * h(3) - 1), drop);
-    const double psi = e.max_angle * (2 * h(7) - 1), theta = e.max_angle * (2 * h(11) - 1),
-                 phi = e.max_angle * (2 * h(13) - 1);
-    const Eigen::Matrix3d R = (Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()))
-                                  .toRotationMatrix();
-    out.emplace_back(cg, R0 * R);
-  }
-  return out;
-}
+STORESEP_DECL std::vector<std::pair<Eigen::Vector3d, Eigen::Matrix3d>> store_path_poses(
+    const carriage_placement& carriage, const store_path_extent& e, int poses);
 
 /// The load points of `model` at every pose of `store_path_poses`, one block per pose.
 template <class Model>
@@ -139,3 +112,7 @@ path_refinement refine_along_path(aircraft::flowfield_grid<Flowfield>& grid, con
 }
 
 }  // namespace storesep::aero
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/aero/impl/store_path_samples.ipp"
+#endif

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
 
 namespace storesep::geometry {
@@ -38,42 +39,20 @@ class body_of_revolution {
   body_of_revolution() = default;
 
   /// Adds a tangent-ogive nose of `length` ending at `base_radius` (must be the first segment).
-  body_of_revolution& tangent_ogive_nose(double length, double base_radius) {
-    require_first("tangent_ogive_nose");
-    return add({segment_shape::tangent_ogive, length, 0.0, base_radius}, "tangent_ogive_nose");
-  }
+  body_of_revolution& tangent_ogive_nose(double length, double base_radius);
   /// Adds a conical nose of `length` ending at `base_radius` (must be the first segment).
-  body_of_revolution& conical_nose(double length, double base_radius) {
-    require_first("conical_nose");
-    return add({segment_shape::cone, length, 0.0, base_radius}, "conical_nose");
-  }
+  body_of_revolution& conical_nose(double length, double base_radius);
   /// Adds a cylinder of `length` at the current radius.
-  body_of_revolution& cylinder(double length) {
-    return add({segment_shape::cylinder, length, end_radius(), end_radius()}, "cylinder");
-  }
+  body_of_revolution& cylinder(double length);
   /// Adds a conical boattail (or flare) of `length` from the current radius to `radius_end`;
   /// a non-zero final radius leaves a truncated base.
-  body_of_revolution& frustum(double length, double radius_end) {
-    return add({segment_shape::frustum, length, end_radius(), radius_end}, "frustum");
-  }
+  body_of_revolution& frustum(double length, double radius_end);
   /// Adds a tangent-ogive boattail of `length` from the current radius down to `radius_end`
   /// (< current radius; > 0 leaves a truncated base), tangent to the axis direction at its start.
-  body_of_revolution& tangent_ogive_boattail(double length, double radius_end) {
-    const std::string f = "body.segments[" + std::to_string(segments_.size()) +
-                          "] (tangent_ogive_boattail).radius_end";
-    require(!segments_.empty(), f, radius_end, "a boattail after a nose and body");
-    require(std::isfinite(radius_end) && radius_end < end_radius(), f, radius_end,
-            "a final radius below the current radius " + detail::to_text(end_radius()) + " m");
-    return add({segment_shape::tangent_ogive_boattail, length, end_radius(), radius_end},
-               "tangent_ogive_boattail");
-  }
+  body_of_revolution& tangent_ogive_boattail(double length, double radius_end);
 
   double length() const { return stations_.empty() ? 0.0 : stations_.back(); }
-  double max_radius() const {
-    double r = 0;
-    for (const auto& s : segments_) r = std::max({r, s.radius_start, s.radius_end});
-    return r;
-  }
+  double max_radius() const;
   double base_radius() const { return end_radius(); }
   double base_area() const { return std::numbers::pi * base_radius() * base_radius(); }
   double max_area() const { return std::numbers::pi * max_radius() * max_radius(); }
@@ -85,75 +64,23 @@ class body_of_revolution {
   /// The aft-most station where the radius reaches its maximum [m]: the start of the boattail
   /// (or the base, for a body without one). Every segment shape is monotonic in r, so this is a
   /// segment joint.
-  double max_area_station() const {
-    const double rmax = max_radius();
-    double x = 0;
-    for (std::size_t i = 0; i < segments_.size(); ++i)
-      if (segments_[i].radius_end >= rmax * (1.0 - 1e-12)) x = stations_[i + 1];
-    return x;
-  }
+  double max_area_station() const;
 
   /// Planform (side-view) area ∫ 2 r dx [m²] (Gauss–Legendre per segment, as `volume`).
-  double planform_area() const {
-    return integrate([this](double x) { return 2.0 * radius(x); });
-  }
+  double planform_area() const;
 
   /// r(x) [m]; zero outside [0, length].
-  double radius(double x) const {
-    const int i = segment_at(x);
-    if (i < 0) return 0.0;
-    const profile_segment& s = segments_[static_cast<std::size_t>(i)];
-    const double u = x - stations_[static_cast<std::size_t>(i)];
-    switch (s.shape) {
-      case segment_shape::tangent_ogive: {
-        const double R = s.radius_end, l = s.length;
-        const double rho = (R * R + l * l) / (2.0 * R);
-        return std::sqrt(std::max(0.0, rho * rho - (l - u) * (l - u))) - (rho - R);
-      }
-      case segment_shape::tangent_ogive_boattail: {
-        const double rho = boattail_ogive_radius(s);
-        return s.radius_start - (rho - std::sqrt(std::max(0.0, rho * rho - u * u)));
-      }
-      case segment_shape::cylinder: return s.radius_start;
-      case segment_shape::cone:
-      case segment_shape::frustum:
-        return s.radius_start + (s.radius_end - s.radius_start) * u / s.length;
-    }
-    return 0.0;
-  }
+  double radius(double x) const;
 
   /// dr/dx at x (one-sided at segment joints: the segment that contains x).
-  double slope(double x) const {
-    const int i = segment_at(x);
-    if (i < 0) return 0.0;
-    const profile_segment& s = segments_[static_cast<std::size_t>(i)];
-    const double u = x - stations_[static_cast<std::size_t>(i)];
-    switch (s.shape) {
-      case segment_shape::tangent_ogive: {
-        const double R = s.radius_end, l = s.length;
-        const double rho = (R * R + l * l) / (2.0 * R);
-        const double root = std::sqrt(std::max(1e-300, rho * rho - (l - u) * (l - u)));
-        return (l - u) / root;
-      }
-      case segment_shape::tangent_ogive_boattail: {
-        const double rho = boattail_ogive_radius(s);
-        return -u / std::sqrt(std::max(1e-300, rho * rho - u * u));
-      }
-      case segment_shape::cylinder: return 0.0;
-      case segment_shape::cone:
-      case segment_shape::frustum: return (s.radius_end - s.radius_start) / s.length;
-    }
-    return 0.0;
-  }
+  double slope(double x) const;
 
   /// Cross-section area S(x) = π r² [m²] and its derivative dS/dx = 2π r dr/dx [m].
   double area(double x) const { return std::numbers::pi * radius(x) * radius(x); }
   double area_slope(double x) const { return 2.0 * std::numbers::pi * radius(x) * slope(x); }
 
   /// Volume ∫ S dx [m³] (Gauss–Legendre per segment; exact for cones and cylinders).
-  double volume() const {
-    return integrate([this](double x) { return area(x); });
-  }
+  double volume() const;
 
   /// Station where segment i starts [m].
   double segment_start(std::size_t i) const { return stations_[i]; }
@@ -177,42 +104,18 @@ class body_of_revolution {
   }
 
  private:
-  void require_first(const char* what) const {
-    require(segments_.empty(), std::string("body.") + what, segments_.size(),
-            "a nose as the first segment", "the nose must start the profile");
-  }
-  body_of_revolution& add(const profile_segment& s, const char* what) {
-    const std::string f = "body.segments[" + std::to_string(segments_.size()) + "] (" + what + ")";
-    require(std::isfinite(s.length) && s.length > 0.0, f + ".length", s.length, "a length > 0 m");
-    require(std::isfinite(s.radius_end) && s.radius_end >= 0.0, f + ".radius", s.radius_end,
-            "a radius >= 0 m");
-    if (s.shape == segment_shape::tangent_ogive || s.shape == segment_shape::cone)
-      require(s.radius_end > 0.0, f + ".base_radius", s.radius_end, "a nose base radius > 0 m");
-    if (segments_.empty())
-      require(s.shape == segment_shape::tangent_ogive || s.shape == segment_shape::cone, f,
-              "a " + std::string(what), "a nose (tangent ogive or cone) first");
-    if (s.shape == segment_shape::cylinder)
-      require(s.radius_start > 0.0, f + ".radius", s.radius_start,
-              "a cylinder after a segment with a non-zero end radius");
-    stations_.push_back(length() + s.length);
-    if (stations_.size() == 1) stations_.insert(stations_.begin(), 0.0);
-    segments_.push_back(s);
-    return *this;
-  }
+  void require_first(const char* what) const;
+  body_of_revolution& add(const profile_segment& s, const char* what);
   double end_radius() const { return segments_.empty() ? 0.0 : segments_.back().radius_end; }
-  static double boattail_ogive_radius(const profile_segment& s) {
-    const double d = s.radius_start - s.radius_end;
-    return (s.length * s.length + d * d) / (2.0 * d);
-  }
-  int segment_at(double x) const {
-    if (segments_.empty() || x < 0.0 || x > length()) return -1;
-    for (std::size_t i = 0; i < segments_.size(); ++i)
-      if (x <= stations_[i + 1]) return static_cast<int>(i);
-    return static_cast<int>(segments_.size()) - 1;
-  }
+  static double boattail_ogive_radius(const profile_segment& s);
+  int segment_at(double x) const;
 
   std::vector<profile_segment> segments_;
   std::vector<double> stations_;  ///< stations_[i] = start of segment i; back() = length
 };
 
 }  // namespace storesep::geometry
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/geometry/impl/body_of_revolution.ipp"
+#endif

@@ -13,6 +13,7 @@
 #include <numbers>
 #include <string>
 
+#include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
 
 namespace storesep::geometry {
@@ -79,22 +80,11 @@ struct fin_set {
            0.25 * planform.mean_aerodynamic_chord();
   }
 
-  void validate(const std::string& field = "store.fins") const {
-    require(count >= 1 && count <= 8, field + ".count", count, "1 to 8 fins");
-    const auto& p = planform;
-    require(std::isfinite(p.root_chord) && p.root_chord > 0, field + ".root_chord", p.root_chord,
-            "a root chord > 0 m");
-    require(std::isfinite(p.tip_chord) && p.tip_chord >= 0, field + ".tip_chord", p.tip_chord,
-            "a tip chord >= 0 m");
-    require(p.tip_chord <= p.root_chord * 1.0000001, field + ".tip_chord", p.tip_chord,
-            "a tip chord no longer than the root chord");
-    require(std::isfinite(p.semispan) && p.semispan > 0, field + ".semispan", p.semispan,
-            "a semispan > 0 m");
-    require(std::abs(p.leading_edge_sweep) < 1.5, field + ".leading_edge_sweep",
-            p.leading_edge_sweep, "|sweep| < 86 deg (radians)");
-    require(root_leading_edge_station >= 0, field + ".root_leading_edge_station",
-            root_leading_edge_station, "a station >= 0 m aft of the nose");
-  }
+  void validate(const std::string& field = "store.fins") const;
 };
 
 }  // namespace storesep::geometry
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/geometry/impl/fin_set.ipp"
+#endif

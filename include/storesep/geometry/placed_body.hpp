@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
 #include "storesep/geometry/body_of_revolution.hpp"
 
@@ -33,13 +34,11 @@ struct placed_body {
     return nose_A + station * aft_direction_A();
   }
 
-  void validate(const std::string& path) const {
-    require(!shape.segments().empty() && shape.length() > 0.0, path + ".shape", shape.length(),
-            "a profile with at least one segment (length > 0 m)");
-    require(nose_A.allFinite(), path + ".nose_A", "non-finite", "finite coordinates [m]");
-    require(nose_direction_A.allFinite() && nose_direction_A.norm() > 1e-12,
-            path + ".nose_direction_A", nose_direction_A.norm(), "a non-zero direction vector");
-  }
+  void validate(const std::string& path) const;
 };
 
 }  // namespace storesep::geometry
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/geometry/impl/placed_body.ipp"
+#endif

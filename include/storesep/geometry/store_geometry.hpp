@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
 #include "storesep/geometry/body_of_revolution.hpp"
 #include "storesep/geometry/fin_set.hpp"
@@ -42,38 +43,11 @@ struct store_geometry {
   /// Checks the body, every fin set, that each fin's root chord lies on the body (between the
   /// nose tip and the base, where the body has a non-zero radius) and the reference values.
   /// @throws invalid_input naming the field, e.g. "store.fins[0].root_chord".
-  void validate(const std::string& field = "store") const {
-    require(!body.empty(), field + ".body", "no segments", "a body with a nose and at least one segment");
-    require(body.max_radius() > 0, field + ".body.max_radius", body.max_radius(), "a radius > 0 m");
-    const double l = body.length();
-    for (std::size_t i = 0; i < fins.size(); ++i) {
-      const std::string f = field + ".fins[" + std::to_string(i) + "]";
-      const fin_set& fs = fins[i];
-      fs.validate(f);
-      require(fs.root_leading_edge_station < l, f + ".root_leading_edge_station",
-              fs.root_leading_edge_station,
-              "a root leading edge on the body (station < body length " + detail::to_text(l) + " m)",
-              "the fins lie aft of the body's end");
-      require(fs.root_trailing_edge_station() <= l * (1.0 + 1e-12), f + ".root_chord",
-              fs.planform.root_chord,
-              "a root chord that ends on the body (x_le + c_r <= " + detail::to_text(l) + " m)",
-              "the fin overhangs the base: its root would not reach the body");
-      // The root must sit on body surface, not on the nose tip or a closed tail.
-      for (double x : {fs.root_leading_edge_station, fs.root_mid_chord_station(),
-                       fs.root_trailing_edge_station()})
-        require(body.radius(std::min(x, l)) > 0.0, f + ".root_leading_edge_station",
-                fs.root_leading_edge_station,
-                "a root chord where the body radius is > 0 (station " + detail::to_text(x) + " m)",
-                "the fins do not reach the body there");
-    }
-    if (reference_area != 0)
-      require(std::isfinite(reference_area) && reference_area > 0, field + ".reference_area",
-              reference_area, "a reference area > 0 m^2 (or 0 for pi d^2 / 4)");
-    if (reference_length != 0)
-      require(std::isfinite(reference_length) && reference_length > 0,
-              field + ".reference_length", reference_length,
-              "a reference length > 0 m (or 0 for the maximum diameter)");
-  }
+  void validate(const std::string& field = "store") const;
 };
 
 }  // namespace storesep::geometry
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/geometry/impl/store_geometry.ipp"
+#endif

@@ -18,16 +18,13 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
 
 namespace storesep::aero::aircraft {
 
 /// β = √(1 − M²); requires 0 <= M < 1.
-inline double prandtl_glauert_factor(double mach) {
-  require(std::isfinite(mach) && mach >= 0.0 && mach < 1.0, "mach", mach,
-          "a subsonic Mach number 0 <= M < 1 (Prandtl-Glauert / Goethert rule)");
-  return std::sqrt(1.0 - mach * mach);
-}
+STORESEP_DECL double prandtl_glauert_factor(double mach);
 
 /// The Göthert stretch for a given β.
 struct gothert_frame {
@@ -48,3 +45,7 @@ struct gothert_frame {
 };
 
 }  // namespace storesep::aero::aircraft
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/aero/aircraft/impl/compressibility.ipp"
+#endif

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "storesep/aero/aircraft/aircraft_flowfield.hpp"
+#include "storesep/core/config.hpp"
 
 namespace storesep::aero::aircraft {
 
@@ -52,15 +53,10 @@ struct critical_mach_estimate {
 };
 
 /// Korn's M_dd for one strip.
-inline double korn_drag_divergence_mach(double sweep, double thickness_ratio, double cl,
-                                        double technology_factor = 0.87) {
-  const double c = std::cos(sweep);
-  return technology_factor / c - thickness_ratio / (c * c) - std::abs(cl) / (10.0 * c * c * c);
-}
+STORESEP_DECL double korn_drag_divergence_mach(double sweep, double thickness_ratio, double cl,
+                                        double technology_factor = 0.87);
 /// M_crit = M_dd − (0.1/80)^{1/3}.
-inline double critical_mach_from_drag_divergence(double mach_drag_divergence) {
-  return mach_drag_divergence - std::cbrt(0.1 / 80.0);
-}
+STORESEP_DECL double critical_mach_from_drag_divergence(double mach_drag_divergence);
 
 namespace detail {
 template <class LiftOfColumn>
@@ -99,45 +95,19 @@ critical_mach_estimate korn_over_strips(const aircraft_configuration& c, const k
 
 /// Estimate with the section lift coefficients of the flowfield's flight condition (both
 /// sides of mirrored surfaces are checked; the larger |c_l| is used).
-inline critical_mach_estimate estimate_critical_mach(const aircraft_flowfield& f,
-                                                     const korn_parameters& k = {}) {
-  const aircraft_configuration& c = f.configuration();
-  std::vector<std::vector<double>> cl(c.surfaces.size());
-  for (std::size_t s = 0; s < c.surfaces.size(); ++s) {
-    const std::vector<span_station> a = f.span_loading(static_cast<int>(s), false);
-    cl[s].resize(a.size());
-    for (std::size_t i = 0; i < a.size(); ++i) cl[s][i] = std::abs(a[i].cl);
-    if (c.surfaces[s].mirrored) {
-      const std::vector<span_station> b = f.span_loading(static_cast<int>(s), true);
-      for (std::size_t i = 0; i < b.size(); ++i) cl[s][i] = std::max(cl[s][i], std::abs(b[i].cl));
-    }
-  }
-  return detail::korn_over_strips(c, k, [&](int s, int col) {
-    return cl[static_cast<std::size_t>(s)][static_cast<std::size_t>(col)];
-  });
-}
+STORESEP_DECL critical_mach_estimate estimate_critical_mach(const aircraft_flowfield& f,
+                                                     const korn_parameters& k = {});
 
 /// Estimate from the geometry alone with one section lift coefficient everywhere.
-inline critical_mach_estimate estimate_critical_mach(const aircraft_configuration& c,
+STORESEP_DECL critical_mach_estimate estimate_critical_mach(const aircraft_configuration& c,
                                                      double section_lift_coefficient,
-                                                     const korn_parameters& k = {}) {
-  c.validate();
-  return detail::korn_over_strips(c, k, [&](int, int) { return section_lift_coefficient; });
-}
+                                                     const korn_parameters& k = {});
 
 /// A warning text when `mach` exceeds the estimated critical Mach number, else nothing.
-inline std::optional<std::string> compressibility_warning(const critical_mach_estimate& e, double mach) {
-  if (!(mach > e.mach_critical)) return std::nullopt;
-  std::ostringstream os;
-  os.precision(3);
-  os << "flight Mach number " << mach << " exceeds the estimated critical Mach number "
-     << e.mach_critical << " (surface '" << e.governing_surface << "', span station "
-     << e.governing_eta
-     << ", Korn equation with simple sweep theory): the flow about the aircraft is transonic, and "
-        "the vortex-lattice/source flowfield with the Prandtl-Glauert rule (report 002, valid up "
-        "to the critical speed) is outside its validity; results at this Mach number are "
-        "indicative only";
-  return os.str();
-}
+STORESEP_DECL std::optional<std::string> compressibility_warning(const critical_mach_estimate& e, double mach);
 
 }  // namespace storesep::aero::aircraft
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/aero/aircraft/impl/critical_mach.ipp"
+#endif

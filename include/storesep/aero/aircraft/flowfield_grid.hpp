@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "storesep/aero/flowfield/concepts.hpp"
+#include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
 
 namespace storesep::aero::aircraft {
@@ -57,25 +58,9 @@ struct grid_box {
 /// right-hand side at the price of a larger interpolation error next to the pylon, which
 /// `flowfield_grid::refine` then removes where the store samples the field (the uniform 0.1 m
 /// grid errs by up to ~20 % of V∞ at the flagship's load points; refined, below 1 %).
-inline grid_box store_path_box(const Eigen::Vector3d& carriage_cg_A, double store_length,
+STORESEP_DECL grid_box store_path_box(const Eigen::Vector3d& carriage_cg_A, double store_length,
                                double drop_distance, double lateral_half_width,
-                               double aft_drift = 0.0, double margin = 0.1) {
-  require(carriage_cg_A.allFinite(), "grid.carriage_cg_A", "non-finite", "finite coordinates [m]");
-  require(std::isfinite(store_length) && store_length > 0.0, "grid.store_length", store_length,
-          "a store length > 0 m");
-  require(std::isfinite(drop_distance) && drop_distance > 0.0, "grid.drop_distance", drop_distance,
-          "an expected drop distance > 0 m");
-  require(std::isfinite(lateral_half_width) && lateral_half_width >= 0.0, "grid.lateral_half_width",
-          lateral_half_width, "a lateral half-width >= 0 m");
-  require(std::isfinite(aft_drift) && aft_drift >= 0.0, "grid.aft_drift", aft_drift, "an aft drift >= 0 m");
-  require(std::isfinite(margin) && margin >= 0.0, "grid.margin", margin, "a margin >= 0 m");
-  grid_box b;
-  b.lower_A = carriage_cg_A +
-              Eigen::Vector3d(-store_length - aft_drift - margin, -lateral_half_width - margin, -margin);
-  b.upper_A = carriage_cg_A +
-              Eigen::Vector3d(store_length + margin, lateral_half_width + margin, drop_distance + margin);
-  return b;
-}
+                               double aft_drift = 0.0, double margin = 0.1);
 
 /// The grid's error at a set of points against the direct field, |grid − direct| (vector norm)
 /// [m/s]: the largest, the RMS, and where the largest occurs.
@@ -448,3 +433,7 @@ class flowfield_grid {
 };
 
 }  // namespace storesep::aero::aircraft
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/aero/aircraft/impl/flowfield_grid.ipp"
+#endif

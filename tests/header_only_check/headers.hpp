@@ -1,0 +1,31 @@
+#pragma once
+// Every header whose definitions live in an implementation file (`<folder>/impl/*.ipp`,
+// core/config.hpp), included by both translation units of storesep_header_only_check in the
+// header-only form: a definition that is not `inline` there fails to link (multiple
+// definitions). Add a header here when its definitions move to an .ipp.
+
+#if defined(STORESEP_SEPARATE_COMPILATION)
+#  error "the header-only check is built without STORESEP_SEPARATE_COMPILATION"
+#endif
+
+// aero/aircraft, geometry (compiled-aircraft)
+#include "storesep/aero/aircraft/aircraft_configuration.hpp"
+#include "storesep/aero/aircraft/aircraft_flowfield.hpp"
+#include "storesep/aero/aircraft/body_sources.hpp"
+#include "storesep/aero/aircraft/compressibility.hpp"
+#include "storesep/aero/aircraft/critical_mach.hpp"
+#include "storesep/aero/aircraft/flowfield_grid.hpp"
+#include "storesep/aero/aircraft/lattice_mesh.hpp"
+#include "storesep/aero/aircraft/thickness_sources.hpp"
+#include "storesep/aero/aircraft/vortex_lattice.hpp"
+#include "storesep/aero/aircraft/wlad_configuration.hpp"
+#include "storesep/aero/aircraft/detail/singularity_kernels.hpp"
+#include "storesep/geometry/airfoil_section.hpp"
+#include "storesep/geometry/body_of_revolution.hpp"
+#include "storesep/geometry/carriage_clearance.hpp"
+#include "storesep/geometry/ejector_rack.hpp"
+#include "storesep/geometry/fin_set.hpp"
+#include "storesep/geometry/lifting_surface.hpp"
+#include "storesep/geometry/placed_body.hpp"
+#include "storesep/geometry/store_geometry.hpp"
+#include "storesep/aero/store_path_samples.hpp"
