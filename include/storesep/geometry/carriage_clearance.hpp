@@ -46,13 +46,13 @@ struct clearance_report {
 
 /// The deepest penetration of any sample of `surfaces` into the store body.
 STORESEP_DECL clearance_report carriage_interference(const placed_store_body& store,
-                                              const std::vector<lifting_surface>& surfaces,
-                                              int span_samples = 64, int chord_samples = 48);
+                                                     const std::vector<lifting_surface>& surfaces,
+                                                     int span_samples = 64, int chord_samples = 48);
 
 /// @throws invalid_input naming `field` (the carriage position) when a surface reaches more than
 ///         `tolerance` [m] into the store body at carriage.
 STORESEP_DECL void require_carriage_clearance(const placed_store_body& store, const std::vector<lifting_surface>& surfaces,
-                                       const std::string& field, double tolerance = 1e-3);
+                                              const std::string& field, double tolerance = 1e-3);
 
 }  // namespace storesep::geometry
 

@@ -57,7 +57,7 @@ STORESEP_DECL double body_station_fraction(int k, int n);
 
 /// Axial segments of every body (`body_station_fraction` spacing).
 STORESEP_DECL std::vector<body_segment> discretise_bodies(const std::vector<geometry::placed_body>& bodies,
-                                                   int segments_per_body);
+                                                          int segments_per_body);
 
 /// A unit vector perpendicular to a (unit) axis.
 STORESEP_DECL Eigen::Vector3d perpendicular_to(const Eigen::Vector3d& axis);
@@ -66,9 +66,9 @@ STORESEP_DECL Eigen::Vector3d perpendicular_to(const Eigen::Vector3d& axis);
 /// freestreams u∞ = x̂, ŷ, ẑ (columns); the strengths for any u∞ are `result * u∞`.
 /// `sources` must hold the segments' stretched geometry (element k = segment k).
 STORESEP_DECL Eigen::MatrixXd body_source_strengths(const std::vector<geometry::placed_body>& bodies,
-                                             const std::vector<body_segment>& segments,
-                                             const detail::line_source_elements& sources,
-                                             const gothert_frame& frame, body_source_method method);
+                                                    const std::vector<body_segment>& segments,
+                                                    const detail::line_source_elements& sources,
+                                                    const gothert_frame& frame, body_source_method method);
 
 }  // namespace storesep::aero::aircraft
 

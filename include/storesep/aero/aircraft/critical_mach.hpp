@@ -54,7 +54,7 @@ struct critical_mach_estimate {
 
 /// Korn's M_dd for one strip.
 STORESEP_DECL double korn_drag_divergence_mach(double sweep, double thickness_ratio, double cl,
-                                        double technology_factor = 0.87);
+                                               double technology_factor = 0.87);
 /// M_crit = M_dd − (0.1/80)^{1/3}.
 STORESEP_DECL double critical_mach_from_drag_divergence(double mach_drag_divergence);
 
@@ -96,12 +96,12 @@ critical_mach_estimate korn_over_strips(const aircraft_configuration& c, const k
 /// Estimate with the section lift coefficients of the flowfield's flight condition (both
 /// sides of mirrored surfaces are checked; the larger |c_l| is used).
 STORESEP_DECL critical_mach_estimate estimate_critical_mach(const aircraft_flowfield& f,
-                                                     const korn_parameters& k = {});
+                                                            const korn_parameters& k = {});
 
 /// Estimate from the geometry alone with one section lift coefficient everywhere.
 STORESEP_DECL critical_mach_estimate estimate_critical_mach(const aircraft_configuration& c,
-                                                     double section_lift_coefficient,
-                                                     const korn_parameters& k = {});
+                                                            double section_lift_coefficient,
+                                                            const korn_parameters& k = {});
 
 /// A warning text when `mach` exceeds the estimated critical Mach number, else nothing.
 STORESEP_DECL std::optional<std::string> compressibility_warning(const critical_mach_estimate& e, double mach);

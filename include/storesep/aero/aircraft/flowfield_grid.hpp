@@ -59,8 +59,8 @@ struct grid_box {
 /// `flowfield_grid::refine` then removes where the store samples the field (the uniform 0.1 m
 /// grid errs by up to ~20 % of V∞ at the flagship's load points; refined, below 1 %).
 STORESEP_DECL grid_box store_path_box(const Eigen::Vector3d& carriage_cg_A, double store_length,
-                               double drop_distance, double lateral_half_width,
-                               double aft_drift = 0.0, double margin = 0.1);
+                                      double drop_distance, double lateral_half_width,
+                                      double aft_drift = 0.0, double margin = 0.1);
 
 /// The grid's error at a set of points against the direct field, |grid − direct| (vector norm)
 /// [m/s]: the largest, the RMS, and where the largest occurs.

@@ -50,7 +50,7 @@ inline Eigen::Vector3d mirror_in_y(const Eigen::Vector3d& p) { return {p.x(), -p
 /// Panels of surface `s` (index `surface_index`), real side first (column-major, root to tip,
 /// leading to trailing edge), then the mirrored side in the same order.
 STORESEP_DECL std::vector<lattice_panel> build_lattice_panels(const geometry::lifting_surface& s,
-                                                       int surface_index);
+                                                              int surface_index);
 
 }  // namespace storesep::aero::aircraft
 

@@ -36,7 +36,7 @@ struct thickness_source_system {
 };
 
 STORESEP_DECL thickness_source_system build_thickness_sources(const std::vector<lattice_panel>& panels,
-                                                       const gothert_frame& frame);
+                                                              const gothert_frame& frame);
 
 }  // namespace storesep::aero::aircraft
 

@@ -62,7 +62,7 @@ struct horseshoe_system {
 
 /// Core radius of panel p's bound vortex in the stretched frame [m].
 STORESEP_DECL double bound_core_radius(const lattice_panel& p, const gothert_frame& frame,
-                                double core_fraction);
+                                       double core_fraction);
 
 /// Disjoint sets (union–find) over indices 0..n−1; the representative is the smallest index.
 struct disjoint_sets {
@@ -90,20 +90,20 @@ STORESEP_DECL std::vector<Eigen::Vector2d> leg_core_radii(const std::vector<latt
 /// Inverse point of `point` in the circle of radius `a` around the axis through `centre`
 /// (axis ∥ x): the y–z offset d becomes (a²/|d|²) d; x is kept.
 STORESEP_DECL Eigen::Vector3d fuselage_image_point(const Eigen::Vector3d& point, const Eigen::Vector3d& centre,
-                                            double a);
+                                                   double a);
 
 /// Builds the horseshoes of `panels` and, when `fuselage` is given (axis ∥ x_A), the images of
 /// the wing horseshoes whose bound-vortex station lies on the fuselage.
 STORESEP_DECL horseshoe_system build_horseshoes(const std::vector<lattice_panel>& panels,
-                                         const std::vector<geometry::lifting_surface>& surfaces,
-                                         const geometry::placed_body* fuselage,
-                                         const gothert_frame& frame, double core_fraction);
+                                                const std::vector<geometry::lifting_surface>& surfaces,
+                                                const geometry::placed_body* fuselage,
+                                                const gothert_frame& frame, double core_fraction);
 
 /// A_ij = w_i · Σ_{k: owner k = j} sign_k q_k(P_i), the normal velocity at control point i per
 /// unit Γ_j (physical, i.e. with the Göthert weights).
 STORESEP_DECL Eigen::MatrixXd influence_matrix(const horseshoe_system& h,
-                                        const std::vector<lattice_panel>& panels,
-                                        const gothert_frame& frame);
+                                               const std::vector<lattice_panel>& panels,
+                                               const gothert_frame& frame);
 
 }  // namespace storesep::aero::aircraft
 

@@ -81,7 +81,7 @@ struct wlad_options {
 /// The WL/AD wing (and pylon) in A axes. The wing has a section at the pylon station so that
 /// the pylon's root is a lattice edge of the wing.
 STORESEP_DECL aircraft_configuration wlad_wing_pylon(const wlad_options& options = {},
-                                              const wlad_dimensions& d = {});
+                                                     const wlad_dimensions& d = {});
 
 }  // namespace storesep::aero::aircraft
 

@@ -13,7 +13,8 @@
 
 namespace storesep::detail {
 
-STORESEP_DECL monotone_cubic::monotone_cubic(std::vector<double> u, std::vector<double> y) : u_(std::move(u)), y_(std::move(y)) {
+STORESEP_DECL monotone_cubic::monotone_cubic(std::vector<double> u, std::vector<double> y)
+    : u_(std::move(u)), y_(std::move(y)) {
   const std::size_t n = u_.size();
   std::vector<double> delta(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) delta[i] = (y_[i + 1] - y_[i]) / (u_[i + 1] - u_[i]);
@@ -177,7 +178,7 @@ STORESEP_DECL airfoil_section airfoil_section::naca_64a(double thickness_ratio) 
 }
 
 STORESEP_DECL airfoil_section airfoil_section::naca_four_digit(double max_camber, double max_camber_position,
-                                       double thickness_ratio) {
+                                                               double thickness_ratio) {
   return {camber_line::naca_four_digit(max_camber, max_camber_position),
           thickness_distribution::naca_four_digit(), thickness_ratio};
 }

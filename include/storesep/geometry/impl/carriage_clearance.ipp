@@ -16,8 +16,8 @@ STORESEP_DECL double placed_store_body::penetration(const Eigen::Vector3d& p) co
 }
 
 STORESEP_DECL clearance_report carriage_interference(const placed_store_body& store,
-                                              const std::vector<lifting_surface>& surfaces,
-                                              int span_samples, int chord_samples) {
+                                                     const std::vector<lifting_surface>& surfaces,
+                                                     int span_samples, int chord_samples) {
   clearance_report worst;
   for (const lifting_surface& w : surfaces) {
     std::vector<double> etas;
@@ -48,7 +48,7 @@ STORESEP_DECL clearance_report carriage_interference(const placed_store_body& st
 }
 
 STORESEP_DECL void require_carriage_clearance(const placed_store_body& store, const std::vector<lifting_surface>& surfaces,
-                                       const std::string& field, double tolerance) {
+                                              const std::string& field, double tolerance) {
   const clearance_report r = carriage_interference(store, surfaces);
   if (r.penetration <= tolerance) return;
   const Eigen::Vector3d& p = r.point_A;

@@ -48,7 +48,7 @@ STORESEP_DECL placed_body ejector_rack::beam_body() const {
 }
 
 STORESEP_DECL std::vector<placed_body> ejector_rack::stores(const body_of_revolution& store_shape, const std::vector<std::size_t>& which,
-                                const std::string& path) const {
+                                                            const std::string& path) const {
   const std::vector<rack_station> s = stations(path);
   require(std::abs(store_shape.length() - store_length) <= 1e-9 * std::max(1.0, store_length) &&
               std::abs(store_shape.max_radius() - store_radius) <= 1e-9 * std::max(1.0, store_radius),

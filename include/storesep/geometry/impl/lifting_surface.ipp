@@ -32,9 +32,9 @@ STORESEP_DECL std::vector<double> spaced_nodes(int n, panel_spacing s) {
 }
 
 STORESEP_DECL lifting_surface lifting_surface::trapezoidal_wing(std::string name, const Eigen::Vector3d& root_le_A,
-                                        double root_chord, double tip_chord, double semispan,
-                                        double leading_edge_sweep, double dihedral,
-                                        const airfoil_section& airfoil, bool mirrored) {
+                                                                double root_chord, double tip_chord, double semispan,
+                                                                double leading_edge_sweep, double dihedral,
+                                                                const airfoil_section& airfoil, bool mirrored) {
   lifting_surface w;
   w.name = std::move(name);
   w.kind = surface_kind::wing;
@@ -47,7 +47,7 @@ STORESEP_DECL lifting_surface lifting_surface::trapezoidal_wing(std::string name
 }
 
 STORESEP_DECL lifting_surface lifting_surface::pylon(std::string name, const Eigen::Vector3d& root_le_A, double chord,
-                             double depth, const airfoil_section& airfoil, bool mirrored) {
+                                                     double depth, const airfoil_section& airfoil, bool mirrored) {
   lifting_surface p;
   p.name = std::move(name);
   p.kind = surface_kind::pylon;

@@ -34,8 +34,8 @@ STORESEP_DECL void aircraft_configuration::validate(const std::string& path) con
 }
 
 STORESEP_DECL void aircraft_configuration::require_pylon_root_on_panel_edge(const geometry::lifting_surface& wing,
-                                             const geometry::lifting_surface& pylon,
-                                             const std::string& path) {
+                                                                            const geometry::lifting_surface& pylon,
+                                                                            const std::string& path) {
   const Eigen::Vector3d root = pylon.sections.front().leading_edge_A;
   const double y = wing.mirrored ? std::abs(root.y()) : root.y();
   const std::vector<double> nodes = wing.spanwise_nodes();

@@ -167,7 +167,7 @@ STORESEP_DECL double aircraft_flowfield::log_segment_integral(const Eigen::Vecto
 }
 
 STORESEP_DECL double aircraft_flowfield::log_double_integral(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
-                                  const Eigen::Vector2d& d) {
+                                                             const Eigen::Vector2d& d) {
   static constexpr double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
   static constexpr double w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
   const double L = (b - a).norm();
@@ -182,8 +182,9 @@ STORESEP_DECL double aircraft_flowfield::log_double_integral(const Eigen::Vector
   return sum * L / (2.0 * parts);
 }
 
-STORESEP_DECL aircraft_flowfield::aircraft_flowfield(std::shared_ptr<const detail::aircraft_singularities> sys, double V, double alpha,
-                   double beta) : sys_(std::move(sys)), V_(V), alpha_(alpha), beta_(beta) {
+STORESEP_DECL aircraft_flowfield::aircraft_flowfield(std::shared_ptr<const detail::aircraft_singularities> sys,
+                                                     double V, double alpha, double beta)
+    : sys_(std::move(sys)), V_(V), alpha_(alpha), beta_(beta) {
   const detail::aircraft_singularities& s = *sys_;
   u_inf_ = freestream_in_aircraft_axes(V, alpha, beta);
   gamma_ = s.circulation_unit * u_inf_;

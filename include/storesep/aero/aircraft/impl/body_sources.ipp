@@ -16,7 +16,7 @@ STORESEP_DECL double body_station_fraction(int k, int n) {
 }
 
 STORESEP_DECL std::vector<body_segment> discretise_bodies(const std::vector<geometry::placed_body>& bodies,
-                                                   int segments_per_body) {
+                                                          int segments_per_body) {
   std::vector<body_segment> out;
   for (std::size_t ib = 0; ib < bodies.size(); ++ib) {
     const geometry::placed_body& B = bodies[ib];
@@ -46,9 +46,9 @@ STORESEP_DECL Eigen::Vector3d perpendicular_to(const Eigen::Vector3d& axis) {
 }
 
 STORESEP_DECL Eigen::MatrixXd body_source_strengths(const std::vector<geometry::placed_body>& bodies,
-                                             const std::vector<body_segment>& segments,
-                                             const detail::line_source_elements& sources,
-                                             const gothert_frame& frame, body_source_method method) {
+                                                    const std::vector<body_segment>& segments,
+                                                    const detail::line_source_elements& sources,
+                                                    const gothert_frame& frame, body_source_method method) {
   const Eigen::Index n = static_cast<Eigen::Index>(segments.size());
   Eigen::MatrixXd unit(n, 3);
   if (method == body_source_method::slender_body) {

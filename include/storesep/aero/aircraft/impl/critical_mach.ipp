@@ -11,7 +11,7 @@
 namespace storesep::aero::aircraft {
 
 STORESEP_DECL double korn_drag_divergence_mach(double sweep, double thickness_ratio, double cl,
-                                        double technology_factor) {
+                                               double technology_factor) {
   const double c = std::cos(sweep);
   return technology_factor / c - thickness_ratio / (c * c) - std::abs(cl) / (10.0 * c * c * c);
 }
@@ -21,7 +21,7 @@ STORESEP_DECL double critical_mach_from_drag_divergence(double mach_drag_diverge
 }
 
 STORESEP_DECL critical_mach_estimate estimate_critical_mach(const aircraft_flowfield& f,
-                                                     const korn_parameters& k) {
+                                                            const korn_parameters& k) {
   const aircraft_configuration& c = f.configuration();
   std::vector<std::vector<double>> cl(c.surfaces.size());
   for (std::size_t s = 0; s < c.surfaces.size(); ++s) {
@@ -39,8 +39,8 @@ STORESEP_DECL critical_mach_estimate estimate_critical_mach(const aircraft_flowf
 }
 
 STORESEP_DECL critical_mach_estimate estimate_critical_mach(const aircraft_configuration& c,
-                                                     double section_lift_coefficient,
-                                                     const korn_parameters& k) {
+                                                            double section_lift_coefficient,
+                                                            const korn_parameters& k) {
   c.validate();
   return detail::korn_over_strips(c, k, [&](int, int) { return section_lift_coefficient; });
 }

@@ -9,8 +9,8 @@
 namespace storesep::aero::aircraft {
 
 STORESEP_DECL grid_box store_path_box(const Eigen::Vector3d& carriage_cg_A, double store_length,
-                               double drop_distance, double lateral_half_width,
-                               double aft_drift, double margin) {
+                                      double drop_distance, double lateral_half_width,
+                                      double aft_drift, double margin) {
   require(carriage_cg_A.allFinite(), "grid.carriage_cg_A", "non-finite", "finite coordinates [m]");
   require(std::isfinite(store_length) && store_length > 0.0, "grid.store_length", store_length,
           "a store length > 0 m");

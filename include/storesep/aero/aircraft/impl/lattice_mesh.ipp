@@ -7,7 +7,7 @@
 namespace storesep::aero::aircraft {
 
 STORESEP_DECL std::vector<lattice_panel> build_lattice_panels(const geometry::lifting_surface& s,
-                                                       int surface_index) {
+                                                              int surface_index) {
   const std::vector<double> eta = s.spanwise_nodes();
   const std::vector<double> f = s.chordwise_nodes();
   std::vector<lattice_panel> panels;

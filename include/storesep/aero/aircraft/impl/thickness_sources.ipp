@@ -9,7 +9,7 @@
 namespace storesep::aero::aircraft {
 
 STORESEP_DECL thickness_source_system build_thickness_sources(const std::vector<lattice_panel>& panels,
-                                                       const gothert_frame& frame) {
+                                                              const gothert_frame& frame) {
   thickness_source_system t;
   for (std::size_t j = 0; j < panels.size(); ++j)
     if (panels[j].thickness_change != 0.0) t.panel.push_back(static_cast<int>(j));

@@ -12,7 +12,7 @@
 namespace storesep::aero::aircraft {
 
 STORESEP_DECL double bound_core_radius(const lattice_panel& p, const gothert_frame& frame,
-                                double core_fraction) {
+                                       double core_fraction) {
   const Eigen::Vector3d chord = p.chord * p.chord_direction;
   const double stretched_chord = frame.to_stretched(chord).norm();
   return core_fraction * std::min(stretched_chord, p.width);
@@ -68,7 +68,7 @@ STORESEP_DECL std::vector<Eigen::Vector2d> leg_core_radii(const std::vector<latt
 }
 
 STORESEP_DECL Eigen::Vector3d fuselage_image_point(const Eigen::Vector3d& point, const Eigen::Vector3d& centre,
-                                            double a) {
+                                                   double a) {
   Eigen::Vector3d d = point - centre;
   d.x() = 0.0;
   const double d2 = std::max(d.squaredNorm(), a * a);  // points inside the body are not imaged inward
@@ -78,9 +78,9 @@ STORESEP_DECL Eigen::Vector3d fuselage_image_point(const Eigen::Vector3d& point,
 }
 
 STORESEP_DECL horseshoe_system build_horseshoes(const std::vector<lattice_panel>& panels,
-                                         const std::vector<geometry::lifting_surface>& surfaces,
-                                         const geometry::placed_body* fuselage,
-                                         const gothert_frame& frame, double core_fraction) {
+                                                const std::vector<geometry::lifting_surface>& surfaces,
+                                                const geometry::placed_body* fuselage,
+                                                const gothert_frame& frame, double core_fraction) {
   horseshoe_system h;
   h.unknowns = static_cast<Eigen::Index>(panels.size());
   struct image_spec {
@@ -125,8 +125,8 @@ STORESEP_DECL horseshoe_system build_horseshoes(const std::vector<lattice_panel>
 }
 
 STORESEP_DECL Eigen::MatrixXd influence_matrix(const horseshoe_system& h,
-                                        const std::vector<lattice_panel>& panels,
-                                        const gothert_frame& frame) {
+                                               const std::vector<lattice_panel>& panels,
+                                               const gothert_frame& frame) {
   const Eigen::Index n = h.unknowns;
   Eigen::MatrixXd At(n, n);  // column i = row i of A (column-major fill)
   Eigen::VectorXd row(h.elements.padded());

@@ -7,7 +7,7 @@
 namespace storesep::aero::aircraft {
 
 STORESEP_DECL aircraft_configuration wlad_wing_pylon(const wlad_options& options,
-                                              const wlad_dimensions& d) {
+                                                     const wlad_dimensions& d) {
   aircraft_configuration c;
   const geometry::airfoil_section wing_section = geometry::airfoil_section::naca_64a(d.wing_thickness_ratio);
   geometry::lifting_surface wing;
