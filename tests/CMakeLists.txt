@@ -12,6 +12,11 @@ set_source_files_properties(support/catch_main.cpp PROPERTIES COMPILE_OPTIONS -W
 # the header-only form is built by tests/consumer and the fuzz target.
 target_link_libraries(storesep_catch_main PUBLIC Catch2::Catch2 storesep::compiled storesep_warnings)
 target_include_directories(storesep_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Release compiles the tests at -O2 (after the build type's -O3, so it wins): -O3's extra
+# inlining and vectorisation cost a test file 40 % more compile time (18 against 12.5 CPU-s for
+# simulator/restart_test.cpp) for code whose speed nobody measures. No fast-math either way, so
+# the results are the same; the library (src/), the benchmarks and the examples stay at -O3.
+target_compile_options(storesep_catch_main PUBLIC $<$<CONFIG:Release>:-O2>)
 
 # One precompiled header for every test executable: Catch2, Eigen and the standard library
 # (tests/support/precompiled.hpp), parsed once instead of once per test file.
