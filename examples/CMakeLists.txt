@@ -8,23 +8,14 @@ foreach(example IN LISTS storesep_examples)
 endforeach()
 
 # ---------------------------------------------------------------------------
-# Case files: the runner, the policy comparison and the dt study (nlohmann-json is found in the
-# top-level CMakeLists.txt). The 47 compiled integrator x controller pairs live in one static
-# library, split over three translation units (examples/runner/).
+# Case files: the runner, the policy comparison and the dt study. The compiled integrator x
+# controller pairs are the library's (storesep/io/case_file/registry.hpp, src/registry_*.cpp).
 # ---------------------------------------------------------------------------
-add_library(storesep_case_registry STATIC
-  runner/registry.cpp
-  runner/registry_native_basic.cpp
-  runner/registry_native_adaptive.cpp
-  runner/registry_odeint.cpp)
-target_link_libraries(storesep_case_registry PUBLIC storesep::compiled nlohmann_json::nlohmann_json
-                                             PRIVATE storesep_warnings)
-target_include_directories(storesep_case_registry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-
-# A program that runs case files: links the registry; knows where the plot scripts are.
+# A program that runs case files: links the compiled library (the registry is in it); knows
+# where the plot scripts are.
 function(storesep_case_program target source)
   add_executable(${target} ${source})
-  target_link_libraries(${target} PRIVATE storesep_case_registry storesep_warnings)
+  target_link_libraries(${target} PRIVATE storesep::compiled storesep_warnings)
   target_compile_definitions(${target} PRIVATE
     STORESEP_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot.sh"
     STORESEP_PLOTS_DIR="${PROJECT_SOURCE_DIR}/examples/plots")

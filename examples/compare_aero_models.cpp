@@ -33,8 +33,8 @@
 #include <string>
 #include <vector>
 
-#include "runner/registry.hpp"
 #include "storesep/io/case_file/build.hpp"
+#include "storesep/io/case_file/registry.hpp"
 #include "storesep/io/output/output_units.hpp"
 #include "storesep/io/output/trajectory_csv.hpp"
 
@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
     std::cout << "  note: the case has no aircraft (or no carriage.cg_A): the lattice models are left out\n";
   }
 
-  const case_runner run = examples::case_registry().find(base.integrator.name, base.step_controller.model);
+  const case_runner run = io::case_file::case_registry().find(base.integrator.name, base.step_controller.model);
   if (!run) {
     std::cerr << "storesep_compare_aero: no compiled runner for " << base.integrator.name << "\n";
     return 3;

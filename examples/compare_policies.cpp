@@ -37,8 +37,8 @@
 #include <vector>
 
 #include "runner/final_state_error.hpp"
-#include "runner/registry.hpp"
 #include "storesep/io/case_file/build.hpp"
+#include "storesep/io/case_file/registry.hpp"
 
 #ifndef STORESEP_PLOTS_DIR
 #define STORESEP_PLOTS_DIR ""
@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path dir = out_dir ? *out_dir : fs::path("out") / ("compare_" + lc->spec.name);
-  const policy_registry& reg = examples::case_registry();
+  const policy_registry& reg = io::case_file::case_registry();
   const double L = lc->spec.store.reference_length, T = lc->spec.termination.end_time;
 
   std::cout << "storesep_compare: case \"" << lc->spec.name << "\", end time " << T << " s, "

@@ -26,8 +26,9 @@
 #include <vector>
 
 #include "runner/final_state_error.hpp"
-#include "runner/registry.hpp"
+#include "storesep/core/euler_angles.hpp"
 #include "storesep/io/case_file/build.hpp"
+#include "storesep/io/case_file/registry.hpp"
 #include "storesep/io/output/trajectory_csv.hpp"
 
 #ifndef STORESEP_PLOTS_DIR
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
               << "\" is unknown or adapts its own step; use a fixed-step one (classic_rk4, lie_rk4, ...)\n";
     return 2;
   }
-  const case_runner run = examples::case_registry().find(integrator, controller_kind::fixed);
+  const case_runner run = io::case_file::case_registry().find(integrator, controller_kind::fixed);
   const fs::path dir = out_dir ? *out_dir : fs::path("out") / ("dt_study_" + lc->spec.name);
   fs::create_directories(dir);
   const double L = lc->spec.store.reference_length, T = lc->spec.termination.end_time;

@@ -28,7 +28,7 @@
 #include <iostream>
 #include <string>
 
-#include "runner/registry.hpp"
+#include "storesep/io/case_file/registry.hpp"
 #include "storesep/io/output/run_case.hpp"
 
 #ifndef STORESEP_PLOT_SCRIPT
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   if (req.case_file.empty()) return usage();
   req.plot_command = STORESEP_PLOT_SCRIPT;
   try {
-    return io::output::run_case(req, examples::case_registry(), std::cout, std::cerr);
+    return io::output::run_case(req, io::case_file::case_registry(), std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "storesep_run: internal error: " << e.what() << "\n";
     return io::output::internal_error;

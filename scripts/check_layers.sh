@@ -33,7 +33,7 @@ while IFS= read -r file; do
   lf="$(layer_of "$from")"
   if [[ -z "$lf" ]]; then echo "check_layers: $file: folder '$from' has no layer (add it to scripts/check_layers.sh)"; bad=1; continue; fi
   while IFS= read -r line; do
-    target="$(sed -E 's|.*#include "storesep/([^"]+)".*|\1|' <<<"${line#*:}")"
+    target="$(sed -E 's|.*#[[:space:]]*include "storesep/([^"]+)".*|\1|' <<<"${line#*:}")"
     to="${target%%/*}"; to="${to%.hpp}"; [[ "$to" == version ]] && to=core
     lt="$(layer_of "$to")"
     if [[ -z "$lt" ]]; then echo "check_layers: $file:${line%%:*} includes storesep/$target: no such layer"; bad=1; continue; fi

@@ -12,3 +12,26 @@
 #endif
 
 // One line per implementation file; src/*.cpp include the same files.
+
+// io (compiled-io)
+#include "storesep/io/case_file/impl/units_spec.ipp"
+#include "storesep/io/case_file/impl/csv.ipp"
+#include "storesep/io/case_file/impl/policy_names.ipp"
+#include "storesep/io/case_file/impl/parse.ipp"
+#include "storesep/io/case_file/impl/parse_slender_body.ipp"
+#include "storesep/io/case_file/impl/write.ipp"
+#include "storesep/io/output/impl/summary_json.ipp"
+#include "storesep/io/case_file/impl/build.ipp"
+#include "storesep/io/case_file/impl/build_slender_body.ipp"
+#include "storesep/io/output/impl/csv_comments.ipp"
+#include "storesep/io/output/impl/interrupt.ipp"
+#include "storesep/io/output/impl/progress_line.ipp"
+#include "storesep/io/output/impl/output_directory.ipp"
+#include "storesep/io/output/impl/trajectory_csv.ipp"
+#include "storesep/io/output/impl/loads_csv.ipp"
+#include "storesep/io/output/impl/run_case.ipp"
+#include "storesep/io/case_file/impl/policy_registry.ipp"
+#include "storesep/io/case_file/impl/registry.ipp"
+#include "storesep/io/case_file/impl/registry_native_basic.ipp"
+#include "storesep/io/case_file/impl/registry_native_adaptive.ipp"
+#include "storesep/io/case_file/impl/registry_odeint.ipp"

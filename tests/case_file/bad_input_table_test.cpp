@@ -70,7 +70,7 @@ TEST_CASE("Bad-input table: every category of issue 8 gives its exit code, names
        },
        out::run_failed, {"output"}, on_disk::partial, "output_budget_exhausted"},
       // 4: deep nesting (hostile_input_test "Deep nesting ...")
-      {"4 deep nesting", [] { return "{\"name\": " + std::string(100000, '[') + std::string(100000, ']') + "}"; },
+      {"4 deep nesting", [] { return std::string("{\"name\": ").append(100000, '[').append(100000, ']').append("}"); },
        out::bad_input, {"nested at most 64"}, on_disk::nothing},
       // 5: impossible geometry (hostile_input_test "Body-fixed points ...")
       {"5 piston off the store",

@@ -5,6 +5,7 @@
 
 #include "case_fixtures.hpp"
 #include "storesep/io/case_file/build.hpp"
+#include "storesep/io/case_file/detail/json.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 
 #include "support/validation_figure.hpp"
 #include "storesep/core/euler_angles.hpp"
-#include "storesep/io/case_file/run_with.hpp"
+#include "storesep/io/case_file/registry.hpp"
 #include "storesep/io/output/run_case.hpp"
 
 namespace {
@@ -34,7 +34,7 @@ end_state run_flagship(Edit edit) {
   const case_file::case_setup s = case_file::build_case(c);
   case_file::case_observers none;
   const run_result<double> r =
-      case_file::run_case_with<integrators::classic_rk4<double>, stepping::fixed_step<double>>(s, none);
+      case_file::case_registry().find("classic_rk4", case_file::controller_kind::fixed)(s, none);
   REQUIRE(r.status == run_status::reached_end_time);
   return {r.state.p_WB_W, to_degrees(euler_angles(r.state.q_WB)), s.aero_description};
 }

@@ -12,6 +12,7 @@
 #include "case_fixtures.hpp"
 #include "runner_fixtures.hpp"
 #include "storesep/io/case_file/build.hpp"
+#include "storesep/io/case_file/detail/json.hpp"
 #include "storesep/io/case_file/write.hpp"
 #include "storesep/io/output/run_case.hpp"
 
@@ -63,7 +64,7 @@ TEST_CASE("A repeated key is refused with its key path, at any depth (issue 8 it
 TEST_CASE("Deep nesting, huge strings and oversized files are refused without a crash (issue 8 item 4)",
           "[case_file][hostile]") {
   // 1e5 levels: the reader stops at the 65th, before the tree is built deeper.
-  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const std::string deep = std::string(100000, '[').append(100000, ']');
   const invalid_input e = text_error_of(fixture_text_with("", "\"_deep\": " + deep + ","));
   CHECK(e.field() == "_deep" + [] {
     std::string p;
@@ -72,7 +73,7 @@ TEST_CASE("Deep nesting, huge strings and oversized files are refused without a 
   }());
   CHECK_THAT(e.what(), Contains("nested at most 64 levels"));
 
-  const invalid_input s = text_error_of(fixture_text_with("", "\"description\": \"" + std::string(max_json_string + 1, 'x') + "\","));
+  const invalid_input s = text_error_of(fixture_text_with("", std::string("\"description\": \"").append(max_json_string + 1, 'x').append("\",")));
   CHECK(s.field() == "description");
   CHECK_THAT(s.what(), Contains("at most 1048576 characters"));
 
@@ -253,7 +254,7 @@ TEST_CASE("The runner answers hostile files with exit code 2 and writes nothing 
   small_dt["termination"]["min_step"] = 1e-3;
   const std::vector<std::pair<std::string, std::string>> files{
       {dup, "units"}, {overflow, "ejector.pistons[0].force"}, {small_dt.dump(), "step_controller.dt"},
-      {"[" + std::string(100000, '[') + std::string(100001, ']'), "nested at most 64"}};
+      {std::string("[").append(100000, '[').append(100001, ']'), "nested at most 64"}};
   auto run = [&](const std::filesystem::path& file) {
     storesep::io::output::run_request req;
     req.case_file = file;

@@ -54,7 +54,7 @@ std::vector<std::vector<double>> whole_csv(const fs::path& p, std::size_t column
 run_result<double> run_then_bad_alloc(const case_file::case_setup& s, case_file::case_observers& obs) {
   case_file::case_observers first_part = obs;
   first_part.stop_requested = [&obs] { return obs.record->last() && obs.record->last()->t >= 0.02; };
-  (void)case_file::run_case_with<integrators::classic_rk4<double>, stepping::fixed_step<double>>(s, first_part);
+  (void)case_file::case_registry().find("classic_rk4", case_file::controller_kind::fixed)(s, first_part);
   throw std::bad_alloc();
 }
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
-// Shared fixtures of the runner tests (io/output/run_case.hpp): a registry with one compiled
-// pair (classic_rk4 x fixed), a run in this process, a run in a child process (fork) that the
+// Shared fixtures of the runner tests (io/output/run_case.hpp): the compiled registry (the
+// cases run classic_rk4 x fixed), a run in this process, a run in a child process (fork) that the
 // test can signal or limit, and reading the output files back.
 
 #include <catch2/catch.hpp>
@@ -20,20 +20,14 @@
 #include <unistd.h>
 
 #include "case_fixtures.hpp"
+#include "storesep/io/case_file/registry.hpp"
 #include "storesep/io/output/run_case.hpp"
 
 namespace storesep::test {
 
-inline const io::case_file::policy_registry& rk4_fixed_registry() {
-  static const io::case_file::policy_registry reg = [] {
-    io::case_file::policy_registry r;
-    io::case_file::add_legal_pairs(
-        r, std::tuple{io::case_file::named_integrator<integrators::classic_rk4<double>>{"classic_rk4"}},
-        std::tuple{io::case_file::named_controller<stepping::fixed_step<double>>{io::case_file::controller_kind::fixed}});
-    return r;
-  }();
-  return reg;
-}
+/// The registry the runs use: the library's compiled one (io/case_file/registry.hpp, built once in
+/// storesep::compiled), which holds classic_rk4 x fixed, the pair of the cases run here.
+inline const io::case_file::policy_registry& rk4_fixed_registry() { return io::case_file::case_registry(); }
 
 struct run_outcome {
   int code;

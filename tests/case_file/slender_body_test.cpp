@@ -17,6 +17,8 @@
 #include "storesep/aero/slender_body_aero.hpp"
 #include "storesep/aero/store/generic_store.hpp"
 #include "storesep/io/case_file/build.hpp"
+#include "storesep/io/case_file/detail/json.hpp"
+#include "storesep/io/case_file/registry.hpp"
 #include "storesep/io/case_file/write.hpp"
 #include "storesep/io/output/run_case.hpp"
 
@@ -319,15 +321,7 @@ TEST_CASE("A freestream slender-body case gives the coefficients of slender_body
 }
 
 namespace {
-const policy_registry& rk4_fixed_registry() {
-  static const policy_registry reg = [] {
-    policy_registry r;
-    add_legal_pairs(r, std::tuple{named_integrator<integrators::classic_rk4<double>>{"classic_rk4"}},
-                    std::tuple{named_controller<stepping::fixed_step<double>>{controller_kind::fixed}});
-    return r;
-  }();
-  return reg;
-}
+const policy_registry& rk4_fixed_registry() { return case_registry(); }  // holds classic_rk4 x fixed
 struct run_outcome {
   int code;
   std::string out, err;

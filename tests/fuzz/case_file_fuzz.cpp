@@ -24,6 +24,8 @@
 #include <string_view>
 #include <typeinfo>
 
+#include <nlohmann/json.hpp>
+
 #include "storesep/io/case_file/build.hpp"
 
 namespace {

@@ -11,33 +11,16 @@
 /// controller settings) is done when it returns, before anything is run or written.
 
 #include <filesystem>
-#include <initializer_list>
 #include <optional>
-#include <stdexcept>
 #include <string>
-#include <string_view>
 #include <type_traits>
-#include <utility>
 #include <vector>
 
-#include "storesep/aero/captive_trajectory_mode.hpp"
-#include "storesep/aero/coefficient_history.hpp"
-#include "storesep/aero/constant_coefficients.hpp"
-#include "storesep/aero/flowfield/aircraft_axes.hpp"
-#include "storesep/aero/grid_table_aero.hpp"
-#include "storesep/aero/no_aero.hpp"
-#include "storesep/aero/rate_damping.hpp"
-#include "storesep/aero/stability_derivatives.hpp"
-#include "storesep/core/euler_angles.hpp"
+#include "storesep/core/config.hpp"
 #include "storesep/constraints/dof_hold.hpp"
+#include "storesep/core/state.hpp"
 #include "storesep/dynamics/mass_properties.hpp"
-#include "storesep/ejectors/imposed_stroke.hpp"
-#include "storesep/ejectors/initial_separation.hpp"
-#include "storesep/ejectors/no_ejector.hpp"
-#include "storesep/ejectors/piston_ejector.hpp"
-#include "storesep/ejectors/prescribed_motion.hpp"
 #include "storesep/environment/flight_condition.hpp"
-#include "storesep/io/case_file/build_slender_body.hpp"
 #include "storesep/io/case_file/case_spec.hpp"
 #include "storesep/io/case_file/parse.hpp"
 #include "storesep/io/erased_policy.hpp"
@@ -70,25 +53,7 @@ struct case_setup {
 };
 
 namespace detail {
-inline Eigen::Vector3d vec(const triple& t) { return Eigen::Vector3d(t[0], t[1], t[2]); }
 
-/// Runs `make`, renaming the library's key paths in its invalid_input to the case file's: each
-/// (library suffix, case suffix) pair replaces the first occurrence of the library name.
-template <class F>
-auto with_case_keys(F&& make, std::initializer_list<std::pair<std::string_view, std::string_view>> renames) {
-  try {
-    return make();
-  } catch (const invalid_input& e) {
-    std::string f = e.field();
-    for (const auto& [lib, key] : renames)
-      if (const std::size_t at = f.find(lib); at != std::string::npos) {
-        f.replace(at, lib.size(), key);
-        break;
-      }
-    if (f == e.field()) throw;
-    throw invalid_input(f, e.value(), e.expected());
-  }
-}
 template <class>
 inline constexpr bool always_false = false;
 }  // namespace detail
@@ -96,239 +61,30 @@ inline constexpr bool always_false = false;
 /// Mass properties with the nose as reference point (`cg_from_reference_B` = (−x_cg, 0, 0)).
 /// @throws invalid_input ("store.inertia") for a tensor that is not positive definite or, unless
 ///         `mathematical_body`, violates the triangle inequality.
-inline mass_properties<double> build_store(const store_spec& s) {
-  mat3<double> I;
-  I << s.Ixx, -s.Ixy, -s.Ixz, -s.Ixy, s.Iyy, -s.Iyz, -s.Ixz, -s.Iyz, s.Izz;
-  return detail::with_case_keys(
-      [&] {
-        return mass_properties<double>(s.mass, I, Eigen::Vector3d(-s.cg_from_nose, 0, 0), "store",
-                                       s.mathematical_body ? inertia_check::positive_definite_only
-                                                           : inertia_check::physical);
-      },
-      {{"store.cg_from_reference_B", "store.cg_from_nose"}});
-}
-
-inline flight_condition<double> build_flight_condition(const flight_spec& f);
+STORESEP_DECL mass_properties<double> build_store(const store_spec& s);
 
 /// @throws invalid_input naming "flight.<field>" (the case's keys).
-inline flight_condition<double> build_flight(const flight_spec& f) {
-  // The library names the derived quantities: a = V/M is the case's mach; the atmosphere's
-  // density and speed of sound are its altitude.
-  const bool by_altitude = f.input == freestream_input::altitude_mach || f.input == freestream_input::altitude_airspeed;
-  return detail::with_case_keys(
-      [&] { return build_flight_condition(f); },
-      {{"flight.speed_of_sound", by_altitude ? "flight.altitude"
-                                             : (f.input == freestream_input::density_airspeed_mach ? "flight.mach"
-                                                                                                   : "flight.speed_of_sound")},
-       {"flight.density", by_altitude ? "flight.altitude" : "flight.density"},
-       {"flight.airspeed", f.input == freestream_input::altitude_mach ? "flight.mach" : "flight.airspeed"}});
-}
+STORESEP_DECL flight_condition<double> build_flight(const flight_spec& f);
 
-inline flight_condition<double> build_flight_condition(const flight_spec& f) {
-  const flight_attitude<double> att{f.angle_of_attack, f.sideslip, f.flight_path_angle};
-  flight_condition<double> fc;
-  switch (f.input) {
-    case freestream_input::density_airspeed_mach:
-      fc = flight_condition<double>::from_density_airspeed_and_mach(f.density, f.airspeed, f.mach, att);
-      break;
-    case freestream_input::density_speed_of_sound_airspeed:
-      fc = flight_condition<double>::from_freestream(f.density, f.speed_of_sound, f.airspeed, att);
-      break;
-    case freestream_input::altitude_mach:
-      fc = flight_condition<double>::from_altitude_and_mach(f.altitude, f.mach, att);
-      break;
-    case freestream_input::altitude_airspeed:
-      fc = flight_condition<double>::from_altitude_and_airspeed(f.altitude, f.airspeed, att);
-      break;
-  }
-  if (f.gravity) fc.gravity = *f.gravity;
-  fc.validate("flight");
-  return fc;
-}
+STORESEP_DECL flight_condition<double> build_flight_condition(const flight_spec& f);
 
 /// The store at carriage: at W's origin, at rest, attitude q_WB = C_WA(α, β) q_AB(ψ, θ, φ) with
 /// the aircraft's incidence and sideslip (aero/flowfield/aircraft_axes.hpp).
-inline rigid_body_state<double> build_carriage(const carriage_spec& c, const flight_spec& f) {
-  rigid_body_state<double> x;
-  const Eigen::Matrix3d C_WA = aero::aircraft_from_flight_path(f.angle_of_attack, f.sideslip).transpose();
-  const Eigen::Quaterniond q_AB = quaternion_from_euler(c.psi, c.theta, c.phi);
-  x.q_WB = Eigen::Quaterniond(C_WA * q_AB.toRotationMatrix()).normalized();
-  return x;
-}
-
-inline any_ejector<double> build_ejector_policy(const ejector_spec& e);
+STORESEP_DECL rigid_body_state<double> build_carriage(const carriage_spec& c, const flight_spec& f);
 
 /// @throws invalid_input naming "ejector.…" (pistons, force curves, the prescribed table) by
 ///         the case file's keys.
-inline any_ejector<double> build_ejector(const ejector_spec& e) {
-  try {
-    return build_ejector_policy(e);
-  } catch (const invalid_input& err) {
-    // Library names -> case keys: pistons, force-curve points ([argument, force] pairs) and
-    // prescribed-table rows ([t, x, y, z, psi, theta, phi]).
-    using rename = std::pair<const char*, const char*>;
-    static const std::vector<rename> general = {
-        {".point_B", ".station"},  {".direction_B", ".direction"}, {".force_B", ".direction"},
-        {".offset_P", ".offset"},  {".velocity_P", ".velocity"},   {".angular_velocity_B", ".angular_velocity"},
-        {".curve", ".force_curve"}};
-    static const std::vector<rename> points = {{"].argument", "][0]"}, {"].force", "][1]"}};
-    // ("].theta" before "].t": the first match wins)
-    static const std::vector<rename> rows = {{"].psi", "][4]"}, {"].theta", "][5]"}, {"].phi", "][6]"}, {"].t", "][0]"},
-                                             {"].x", "][1]"},   {"].y", "][2]"},     {"].z", "][3]"}};
-    const std::string& lib_field = err.field();
-    const std::vector<rename>& renames = lib_field.find(".points[") != std::string::npos  ? points
-                                         : lib_field.find(".table[") != std::string::npos ? rows
-                                                                                           : general;
-    std::string f = err.field();
-    for (const auto& [lib, key] : renames)
-      if (const std::size_t at = f.rfind(lib); at != std::string::npos) {
-        f.replace(at, std::string_view(lib).size(), key);
-        break;
-      }
-    if (f == err.field()) throw;
-    throw invalid_input(f, err.value(), err.expected());
-  }
-}
+STORESEP_DECL any_ejector<double> build_ejector(const ejector_spec& e);
 
-inline any_ejector<double> build_ejector_policy(const ejector_spec& e) {
-  using namespace ejectors;
-  switch (e.model) {
-    case ejector_kind::none: return no_ejector<double>{};
-    case ejector_kind::initial_separation:
-      return initial_separation<double>(detail::vec(e.offset), detail::vec(e.velocity),
-                                        detail::vec(e.angular_velocity));
-    case ejector_kind::pistons: {
-      std::vector<piston<double>> ps;
-      for (std::size_t i = 0; i < e.pistons.size(); ++i) {
-        const piston_spec& s = e.pistons[i];
-        piston<double> p;
-        p.name = s.name;
-        p.point_B = Eigen::Vector3d(-s.station, s.lateral, -s.height_above_axis);  // from the nose
-        p.direction_B = detail::vec(s.direction_B);
-        p.stroke = s.stroke;
-        p.measure = s.measure == stroke_measure_kind::pylon_z ? stroke_measure::pylon_z : stroke_measure::piston_axis;
-        if (s.constant_force) {
-          p.force = s.force;
-        } else {
-          std::vector<force_curve::point> pts;
-          for (const auto& pt : s.curve) pts.push_back({pt[0], pt[1]});
-          p.law = force_law::curve;
-          p.curve = force_curve(s.curve_argument == curve_argument_kind::stroke ? curve_argument::stroke
-                                                                               : curve_argument::time,
-                                std::move(pts), "ejector.pistons[" + std::to_string(i) + "].force_curve");
-        }
-        ps.push_back(std::move(p));
-      }
-      return piston_ejector<double>(std::move(ps), {}, "ejector");
-    }
-    case ejector_kind::imposed_stroke: return imposed_stroke<double>(e.stroke, e.stroke_velocity, {}, "ejector");
-    case ejector_kind::prescribed_motion: {
-      std::vector<prescribed_pose> table;
-      for (const prescribed_row& r : e.table)
-        table.push_back({r.t, Eigen::Vector3d(r.x, r.y, r.z), r.psi, r.theta, r.phi});
-      return prescribed_motion<double>(std::move(table),
-                                       e.estimate == velocity_estimate_kind::second_order
-                                           ? velocity_estimate::second_order
-                                           : velocity_estimate::report_003_one_sided,
-                                       "ejector");
-    }
-  }
-  return no_ejector<double>{};
-}
-
-namespace detail {
-template <class Model>
-any_aero_model<double> with_optional_damping(Model m, const std::optional<damping_spec>& d) {
-  if (!d) return m;
-  return aero::with_rate_damping<double, Model>(std::move(m), {d->Clp, d->Cmq, d->Cnr});
-}
-}  // namespace detail
+STORESEP_DECL any_ejector<double> build_ejector_policy(const ejector_spec& e);
 
 /// @throws invalid_input naming "aero.…" (tables, derivatives, reference geometry).
-inline any_aero_model<double> build_aero(const aero_spec& a, const store_spec& s) {
-  const reference_geometry<double> ref{s.reference_area, s.reference_length};
-  const aero::out_of_range policy = a.out_of_range == range_policy::clamp ? aero::out_of_range::clamp
-                                                                         : aero::out_of_range::error;
-  auto flat = [&] {
-    std::vector<double> v;
-    v.reserve(6 * a.rows.size());
-    for (const coefficient_row& r : a.rows) v.insert(v.end(), r.begin(), r.end());
-    return v;
-  };
-  switch (a.model) {
-    case aero_kind::none: return aero::no_aero<double>{};
-    case aero_kind::slender_body:
-      throw std::logic_error("build_aero: the slender_body model is built by build_slender_body (it needs the whole case)");
-    case aero_kind::constant: {
-      const aero_coefficients<double> c{a.constant[0], a.constant[1], a.constant[2],
-                                        a.constant[3], a.constant[4], a.constant[5]};
-      return detail::with_optional_damping(aero::constant_coefficients<double>(c, ref), a.damping);
-    }
-    case aero_kind::stability_derivatives: {
-      const stability_spec& d = a.stability;
-      aero::static_derivatives<double> sd;
-      sd.CA0 = d.CA0;
-      sd.CA_alpha2 = d.CA_alpha2;
-      sd.CN0 = d.CN0;
-      sd.CN_alpha = d.CN_alpha;
-      sd.Cm0 = d.Cm0;
-      sd.Cm_alpha = d.Cm_alpha;
-      sd.CY_beta = d.CY_beta;
-      sd.Cn_beta = d.Cn_beta;
-      sd.Cl0 = d.Cl0;
-      sd.Cl_beta = d.Cl_beta;
-      return detail::with_optional_damping(aero::static_stability_model<double>(sd, ref, "aero.derivatives"),
-                                           a.damping);
-    }
-    case aero_kind::coefficient_history:
-      return detail::with_optional_damping(aero::coefficient_history<double>(a.times, flat(), ref, policy, "aero"),
-                                           a.damping);
-    case aero_kind::grid_table: {
-      std::vector<aero::table_axis> axes;
-      for (std::size_t d = 0; d < a.axes.size(); ++d)
-        axes.emplace_back(a.axes[d].name, a.axes[d].nodes, policy, "aero.axes[" + std::to_string(d) + "].nodes");
-      aero::grid_table_aero<double> grid(aero::rectilinear_table<6>("aero", std::move(axes), flat()), ref);
-      if (a.captive_trajectory) {
-        const damping_spec d = a.damping.value_or(damping_spec{});
-        return aero::make_captive_trajectory_mode<double>(std::move(grid), {d.Clp, d.Cmq, d.Cnr});
-      }
-      return detail::with_optional_damping(std::move(grid), a.damping);
-    }
-  }
-  return aero::no_aero<double>{};
-}
+STORESEP_DECL any_aero_model<double> build_aero(const aero_spec& a, const store_spec& s);
 
-inline constraints::dof_hold<double> build_constraint(const std::optional<constraint_spec>& c) {
-  constraints::dof_hold<double>::spec s;
-  if (!c) {
-    s.release_time = 0.0;  // nothing held: the hold ends before it begins
-    return constraints::dof_hold<double>(s);
-  }
-  s.translation_W = c->hold_translation;
-  s.rotation_B = c->hold_rotation;
-  s.release_time = c->release_time;
-  s.release_displacement = c->release_displacement;
-  return constraints::dof_hold<double>(s);
-}
+STORESEP_DECL constraints::dof_hold<double> build_constraint(const std::optional<constraint_spec>& c);
 
 /// @throws invalid_input naming "termination.…".
-inline run_options build_options(const termination_spec& t) {
-  run_options o;
-  o.end_time = t.end_time;
-  o.max_distance_from_carriage = t.max_distance_from_carriage;
-  o.max_step = t.max_step;
-  o.min_step = t.min_step;
-  o.event_tolerance = t.event_tolerance;
-  o.max_steps = t.max_steps;
-  try {
-    o.validate(0.0);
-  } catch (const invalid_input& e) {  // the library names run.*; the case file says termination.*
-    std::string f = e.field();
-    if (f.rfind("run.", 0) == 0) f = "termination." + f.substr(4);
-    throw invalid_input(f, e.value(), e.expected());
-  }
-  return o;
-}
+STORESEP_DECL run_options build_options(const termination_spec& t);
 
 /// The integrator of type I from its spec (odeint's self-adapting ones take the tolerances).
 template <class I>
@@ -381,64 +137,17 @@ C make_controller(const controller_spec& s) {
 }
 
 /// Constructs the controller the spec names once, so that its own checks run at load time.
-inline void validate_controller(const controller_spec& s) {
-  using namespace stepping;
-  switch (s.model) {
-    case controller_kind::fixed: (void)make_controller<fixed_step<double>>(s); break;
-    case controller_kind::error_controlled: (void)make_controller<error_controlled<double>>(s); break;
-    case controller_kind::angular_rate_limit: (void)make_controller<angular_rate_limit<double>>(s); break;
-    case controller_kind::fuzzy_logic: (void)make_controller<fuzzy_logic_controller<double>>(s); break;
-    case controller_kind::inverse_rate_law: (void)make_controller<inverse_rate_law<double>>(s); break;
-    case controller_kind::odeint_step_control: (void)make_controller<odeint_step_control<double>>(s); break;
-  }
-}
+STORESEP_DECL void validate_controller(const controller_spec& s);
 
 /// The store clear of the aircraft's surfaces at its starting pose too: the initial-separation
 /// form starts it displaced from carriage (Pylon axes = the store's axes at carriage, report
 /// 003 appendix G), which must not put it into the pylon or the wing.
 /// @throws invalid_input naming "ejector.offset".
-inline void check_starting_clearance(const case_spec& c) {
-  if (c.ejector.model != ejector_kind::initial_separation) return;
-  if (!c.store.geometry || !c.aircraft || !c.carriage.cg_A) return;
-  if (c.ejector.offset == triple{0, 0, 0}) return;  // the carriage pose, checked already
-  const geometry::store_geometry g = make_store_geometry(c.store);
-  const aero::aircraft::aircraft_configuration a = make_aircraft(*c.aircraft);
-  const aero::carriage_placement p = make_carriage_placement(c.carriage);
-  const Eigen::Matrix3d R_AB = p.attitude_AB.toRotationMatrix();
-  const Eigen::Vector3d cg_A = p.cg_A + R_AB * detail::vec(c.ejector.offset);
-  const geometry::placed_store_body body{&g.body, cg_A + R_AB * Eigen::Vector3d(c.store.cg_from_nose, 0, 0),
-                                         R_AB * Eigen::Vector3d(-1, 0, 0)};
-  geometry::require_carriage_clearance(body, a.surfaces, "ejector.offset");
-}
+STORESEP_DECL void check_starting_clearance(const case_spec& c);
 
 /// Builds (and so validates) every piece of a parsed case.
 /// @throws invalid_input naming the key path of the offending field.
-inline case_setup build_case(const case_spec& c) {
-  validate_controller(c.step_controller);
-  case_setup s{build_store(c.store),
-               build_flight(c.flight),
-               build_carriage(c.carriage, c.flight),
-               {},
-               build_ejector(c.ejector),
-               build_constraint(c.constraint),
-               build_options(c.termination),
-               c.integrator,
-               c.step_controller};
-  if (c.store.geometry) (void)make_store_geometry(c.store);  // fins on the body, radius
-  if (c.aircraft) (void)make_aircraft(*c.aircraft);          // the whole configuration
-  check_carriage_clearance(c);
-  check_starting_clearance(c);
-  if (c.aero.model == aero_kind::slender_body) {
-    slender_body_build b = build_slender_body(c, s.flight);
-    s.aero = std::move(b.aero);
-    s.warnings = std::move(b.warnings);
-    s.aero_description = std::move(b.description);
-    s.critical_mach = b.critical_mach;
-  } else {
-    s.aero = build_aero(c.aero, c.store);
-  }
-  return s;
-}
+STORESEP_DECL case_setup build_case(const case_spec& c);
 
 /// A case read, checked and built.
 struct loaded_case {
@@ -449,10 +158,10 @@ struct loaded_case {
 
 /// parse + build: when this returns, the whole case has been checked.
 /// @throws invalid_input naming the key path of the first bad or missing field (or the file).
-inline loaded_case load_case_file(const std::filesystem::path& file) {
-  case_spec spec = parse_case_file(file);
-  case_setup setup = build_case(spec);
-  return loaded_case{file, std::move(spec), std::move(setup)};
-}
+STORESEP_DECL loaded_case load_case_file(const std::filesystem::path& file);
 
 }  // namespace storesep::io::case_file
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/io/case_file/impl/build.ipp"
+#endif

@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 
+#include "storesep/core/config.hpp"
 #include "storesep/io/case_file/case_spec.hpp"
 
 namespace storesep::io::case_file {
@@ -58,47 +59,20 @@ inline constexpr std::array<controller_name, 6> controller_names{{
     {"odeint_step_control", controller_kind::odeint_step_control, false, true},
 }};
 
-inline const integrator_name* find_integrator(std::string_view name) {
-  for (const integrator_name& i : integrator_names)
-    if (i.name == name) return &i;
-  return nullptr;
-}
+STORESEP_DECL const integrator_name* find_integrator(std::string_view name);
 
-inline const controller_name* find_controller(std::string_view name) {
-  for (const controller_name& c : controller_names)
-    if (c.name == name) return &c;
-  return nullptr;
-}
+STORESEP_DECL const controller_name* find_controller(std::string_view name);
 
-inline std::string_view name_of(controller_kind k) {
-  for (const controller_name& c : controller_names)
-    if (c.kind == k) return c.name;
-  return "unknown";
-}
+STORESEP_DECL std::string_view name_of(controller_kind k);
 
 /// Why an integrator and a controller cannot go together; empty when they can.
-inline std::string incompatibility(const integrator_name& i, const controller_name& c) {
-  if (c.requires_error_estimate && !i.has_error_estimate)
-    return "step_controller \"" + std::string(c.name) + "\" controls the embedded error, but "
-           "integrator \"" + std::string(i.name) + "\" has no error estimate";
-  if (c.requires_self_adapting && !i.adapts_own_step)
-    return "step_controller \"odeint_step_control\" goes only with an integrator that adapts its "
-           "own step, and \"" + std::string(i.name) + "\" does not";
-  if (!c.requires_self_adapting && i.adapts_own_step)
-    return "integrator \"" + std::string(i.name) + "\" adapts its own step and goes only with "
-           "step_controller \"odeint_step_control\"";
-  return {};
-}
+STORESEP_DECL std::string incompatibility(const integrator_name& i, const controller_name& c);
 
 /// What to use instead, for the message of an illegal pair.
-inline std::string compatible_alternatives(const integrator_name& i, const controller_name& c) {
-  std::string ints, ctrls;
-  for (const integrator_name& j : integrator_names)
-    if (incompatibility(j, c).empty()) ints += (ints.empty() ? "" : ", ") + std::string(j.name);
-  for (const controller_name& d : controller_names)
-    if (incompatibility(i, d).empty()) ctrls += (ctrls.empty() ? "" : ", ") + std::string(d.name);
-  return "with \"" + std::string(c.name) + "\" use one of: " + ints + "; with \"" +
-         std::string(i.name) + "\" use one of: " + ctrls;
-}
+STORESEP_DECL std::string compatible_alternatives(const integrator_name& i, const controller_name& c);
 
 }  // namespace storesep::io::case_file
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/io/case_file/impl/policy_names.ipp"
+#endif

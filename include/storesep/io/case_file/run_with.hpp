@@ -1,15 +1,14 @@
 #pragma once
 /// @file
-/// Running a built case with compiled policies, and the registry that maps a case's policy
-/// names onto them.
+/// Running a built case with compiled policies: `run_case_with<I, C>`, and `add_legal_pairs`,
+/// which fills a `policy_registry` (`policy_registry.hpp`) from lists of named types.
 ///
 /// A case chooses its aero model and ejector at run time (held as `any_aero_model` /
 /// `any_ejector`) and its constraint is always a `dof_hold` (nothing held when the case has no
-/// constraint), so a simulator needs compiling only per integrator × controller pair:
-/// `run_case_with<I, C>`. A `policy_registry` holds one function pointer per legal pair, keyed
-/// by the names of `policy_names.hpp`; `add_legal_pairs` fills it from lists of named types,
-/// skipping the pairs the mandates forbid, and checks that the names' traits are the types'.
-/// Programs spread the instantiations over several translation units (examples/runner/).
+/// constraint), so a simulator needs compiling only per integrator × controller pair.
+/// `add_legal_pairs` skips the pairs the mandates forbid and checks that the names' traits are
+/// the types'. The library's registry of every legal pair, `case_registry()` (`registry.hpp`),
+/// spreads the instantiations over three translation units (src/registry_*.cpp).
 
 #include <chrono>
 #include <functional>
@@ -22,20 +21,11 @@
 #include "storesep/analysis/recorder.hpp"
 #include "storesep/io/case_file/build.hpp"
 #include "storesep/io/case_file/policy_names.hpp"
+#include "storesep/io/case_file/policy_registry.hpp"
 #include "storesep/io/output/progress_line.hpp"
 #include "storesep/simulator.hpp"
 
 namespace storesep::io::case_file {
-
-/// What a run reports to, besides its result: a recorder and a progress line, each optional;
-/// and a termination callback, asked once per accepted step (and at the initial state): when
-/// it returns true the run ends there (status `stopped_by_monitor`), that step recorded. The
-/// case runner stops this way on SIGINT/SIGTERM and at its output budget.
-struct case_observers {
-  recorder<double>* record = nullptr;
-  output::progress_line* progress = nullptr;
-  std::function<bool()> stop_requested{};
-};
 
 namespace detail {
 
@@ -92,43 +82,6 @@ run_result<double> run_case_with(const case_setup& s, case_observers& obs) {
   detail::progress_observer prog{obs.progress};
   return sim.run(s.carriage, s.options, rec, prog);
 }
-
-using case_runner = run_result<double> (*)(const case_setup&, case_observers&);
-
-struct registry_entry {
-  std::string_view integrator;
-  controller_kind controller;
-  case_runner run;
-};
-
-/// Name → compiled runner, for every legal integrator × controller pair.
-class policy_registry {
- public:
-  void add(registry_entry e) { entries_.push_back(e); }
-  void append(const policy_registry& other) {
-    entries_.insert(entries_.end(), other.entries_.begin(), other.entries_.end());
-  }
-  /// The runner for a pair, or nullptr.
-  case_runner find(std::string_view integrator, controller_kind controller) const {
-    for (const registry_entry& e : entries_)
-      if (e.integrator == integrator && e.controller == controller) return e.run;
-    return nullptr;
-  }
-  const std::vector<registry_entry>& entries() const { return entries_; }
-
-  /// The legal pairs of `policy_names.hpp` that have no runner ("integrator × controller").
-  std::vector<std::string> missing() const {
-    std::vector<std::string> m;
-    for (const integrator_name& i : integrator_names)
-      for (const controller_name& c : controller_names)
-        if (incompatibility(i, c).empty() && !find(i.name, c.kind))
-          m.push_back(std::string(i.name) + " x " + std::string(c.name));
-    return m;
-  }
-
- private:
-  std::vector<registry_entry> entries_;
-};
 
 /// An integrator type with its case-file name.
 template <class I>

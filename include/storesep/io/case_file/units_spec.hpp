@@ -33,6 +33,7 @@
 #include <string_view>
 #include <utility>
 
+#include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
 #include "storesep/core/units.hpp"
 
@@ -41,14 +42,10 @@ namespace storesep::io::case_file {
 /// The unit system plain numbers of a case file (or of a CSV file) are in.
 enum class unit_system { si, ft_slug_lbf };
 
-inline const char* to_string(unit_system u) { return u == unit_system::si ? "SI" : "ft-slug-lbf"; }
+STORESEP_DECL const char* to_string(unit_system u);
 
 /// @throws invalid_input naming `field` unless `name` is "SI" or "ft-slug-lbf".
-inline unit_system unit_system_from_name(std::string_view name, const std::string& field) {
-  if (name == "SI") return unit_system::si;
-  if (name == "ft-slug-lbf") return unit_system::ft_slug_lbf;
-  throw invalid_input(field, "\"" + std::string(name) + "\"", "\"SI\" or \"ft-slug-lbf\"");
-}
+STORESEP_DECL unit_system unit_system_from_name(std::string_view name, const std::string& field);
 
 enum class dimension {
   length,
@@ -119,71 +116,25 @@ inline constexpr std::array<dimension_units, 14> unit_table{{
 }};
 // clang-format on
 
-inline const dimension_units& units_of(dimension d) {
-  for (const dimension_units& u : unit_table)
-    if (u.dim == d) return u;
-  return unit_table.back();
-}
-
-/// "kg m^2" -> "kgm^2": drop blanks, '*', '.', and the UTF-8 middle dot.
-inline std::string normalise_unit(std::string_view s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    if (c == ' ' || c == '\t' || c == '*' || c == '.') continue;
-    if (static_cast<unsigned char>(c) == 0xC2 && i + 1 < s.size() &&
-        static_cast<unsigned char>(s[i + 1]) == 0xB7) {
-      ++i;
-      continue;
-    }
-    out += c;
-  }
-  return out;
-}
-
-inline double lookup(const dimension_units& u, std::string_view normalised) {
-  for (const unit_entry& e : u.units)
-    if (!e.name.empty() && e.name == normalised) return e.to_si;
-  return 0.0;
-}
-
 }  // namespace detail
 
 /// Description of a dimension for messages ("a length").
-inline std::string describe(dimension d) { return std::string(detail::units_of(d).description); }
+STORESEP_DECL std::string describe(dimension d);
 
 /// The accepted unit names of a dimension, for messages: "m, ft, in, mm, cm".
-inline std::string accepted_units(dimension d) {
-  std::string s;
-  for (const detail::unit_entry& e : detail::units_of(d).units) {
-    if (e.name.empty()) continue;
-    if (!s.empty()) s += ", ";
-    s += e.name == "kgm^2" ? "kg m^2" : e.name == "slugft^2" ? "slug ft^2" : std::string(e.name);
-  }
-  return s;
-}
+STORESEP_DECL std::string accepted_units(dimension d);
 
 /// Factor to SI of a named unit of dimension `d`, or nothing when the name is not one of its units.
-inline std::optional<double> unit_factor(dimension d, std::string_view unit) {
-  const double f = detail::lookup(detail::units_of(d), detail::normalise_unit(unit));
-  if (f == 0.0) return std::nullopt;
-  return f;
-}
+STORESEP_DECL std::optional<double> unit_factor(dimension d, std::string_view unit);
 
 /// Factor to SI of a plain number of dimension `d` in unit system `sys`.
-inline double default_factor(dimension d, unit_system sys) {
-  const detail::dimension_units& u = detail::units_of(d);
-  return detail::lookup(u, sys == unit_system::si ? u.si_default : u.imperial_default);
-}
+STORESEP_DECL double default_factor(dimension d, unit_system sys);
 
 /// The unit a plain number of dimension `d` is in, in system `sys` (for headers and messages).
-inline std::string default_unit_name(dimension d, unit_system sys) {
-  switch (d) {
-    case dimension::moment_of_inertia: return sys == unit_system::si ? "kg m^2" : "slug ft^2";
-    default: break;
-  }
-  const detail::dimension_units& u = detail::units_of(d);
-  return std::string(sys == unit_system::si ? u.si_default : u.imperial_default);
-}
+STORESEP_DECL std::string default_unit_name(dimension d, unit_system sys);
 
 }  // namespace storesep::io::case_file
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/io/case_file/impl/units_spec.ipp"
+#endif

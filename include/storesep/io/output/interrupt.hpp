@@ -12,32 +12,23 @@
 
 #include <signal.h>
 
+#include "storesep/core/config.hpp"
+
 namespace storesep::io::output {
 
 namespace detail {
 inline volatile std::sig_atomic_t interrupt_signal = 0;
-inline void on_interrupt_signal(int sig) { interrupt_signal = sig; }
+STORESEP_DECL void on_interrupt_signal(int sig);
 }  // namespace detail
 
 /// The signal that asked the run to stop (SIGINT or SIGTERM), 0 when none.
-inline int interrupt_requested() { return detail::interrupt_signal; }
+STORESEP_DECL int interrupt_requested();
 
 /// Installs the handlers for its lifetime (and clears the flag); restores the previous ones.
 class interrupt_guard {
  public:
-  interrupt_guard() {
-    detail::interrupt_signal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = &detail::on_interrupt_signal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESTART | SA_RESETHAND;
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~interrupt_guard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
+  interrupt_guard();
+  ~interrupt_guard();
   interrupt_guard(const interrupt_guard&) = delete;
   interrupt_guard& operator=(const interrupt_guard&) = delete;
 
@@ -47,3 +38,7 @@ class interrupt_guard {
 };
 
 }  // namespace storesep::io::output
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/io/output/impl/interrupt.ipp"
+#endif

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <ostream>
 
+#include "storesep/core/config.hpp"
+
 namespace storesep::io::output {
 
 class progress_line {
@@ -20,31 +22,16 @@ class progress_line {
   /// @param os        where to print (std::cerr)
   /// @param interval  wall seconds between updates
   /// @param delay     wall seconds before the first update
-  progress_line(double end_time, std::ostream& os, double interval = 0.5, double delay = 1.0)
-      : end_time_(end_time), os_(os), interval_(interval), delay_(delay), start_(clock::now()),
-        last_(start_) {}
+  progress_line(double end_time, std::ostream& os, double interval = 0.5, double delay = 1.0);
 
   /// True when an update is due: `delay` after the start, then every `interval`.
-  bool due() const {
-    const clock::time_point now = clock::now();
-    return seconds(now - start_) >= delay_ && (!printed_ || seconds(now - last_) >= interval_);
-  }
+  bool due() const;
 
   /// Prints the line for simulated time t after `steps` accepted steps.
-  void update(double t, std::size_t steps) {
-    last_ = clock::now();
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "\r  t = %.4f / %.4f s (%3.0f %%), %zu steps, %.1f s wall   ", t, end_time_,
-                  end_time_ > 0 ? 100.0 * t / end_time_ : 0.0, steps, seconds(last_ - start_));
-    os_ << buf << std::flush;
-    printed_ = true;
-  }
+  void update(double t, std::size_t steps);
 
   /// Ends the line (a newline) if anything was printed.
-  void finish() {
-    if (printed_) os_ << "\n" << std::flush;
-    printed_ = false;
-  }
+  void finish();
 
   bool printed() const { return printed_; }
 
@@ -58,3 +45,7 @@ class progress_line {
 };
 
 }  // namespace storesep::io::output
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/io/output/impl/progress_line.ipp"
+#endif

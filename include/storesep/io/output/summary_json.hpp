@@ -14,14 +14,13 @@
 /// with `critical_mach_estimate`); empty when there are none.
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "storesep/core/config.hpp"
+#include "storesep/io/case_file/case_spec.hpp"
 #include "storesep/io/output/output_units.hpp"
 #include "storesep/io/output/trajectory_csv.hpp"
 #include "storesep/simulator/run_result.hpp"
@@ -47,7 +46,7 @@ struct run_summary {
   std::optional<double> critical_mach;   ///< the configuration's estimate (aircraft flowfields)
   std::string aero_description;          ///< how the aero model was built (slender body)
   std::string integrator;
-  nlohmann::json step_controller;
+  case_file::controller_spec step_controller{};  ///< written as in the case file
   output_units units{};
   double t_final = 0;
   std::optional<trajectory_row> final_state;
@@ -58,54 +57,11 @@ struct run_summary {
   std::map<std::string, std::string> files;  ///< role → file name in the output directory
 };
 
-inline nlohmann::json to_json(const run_summary& s) {
-  nlohmann::json j;
-  j["schema"] = "storesep-summary/1";
-  j["case"] = {{"name", s.case_name}, {"file", s.case_file}, {"description", s.description}};
-  j["status"] = s.status;
-  j["aero_model"] = s.aero_model;
-  if (!s.notice.empty()) j["notice"] = s.notice;
-  if (!s.aero_description.empty()) j["aero_description"] = s.aero_description;
-  if (s.critical_mach) j["critical_mach_estimate"] = *s.critical_mach;
-  j["warnings"] = s.warnings;
-  j["integrator"] = s.integrator;
-  j["step_controller"] = s.step_controller;
-  j["units"] = s.units.name();
-  j["t_final"] = s.t_final;
-  if (s.final_state) {
-    nlohmann::json f;
-    const auto cu = trajectory_column_units(s.units);
-    for (std::size_t i = 0; i < trajectory_columns.size(); ++i) f[trajectory_columns[i]] = (*s.final_state)[i];
-    j["final_state"] = f;
-    nlohmann::json u;
-    for (std::size_t i = 0; i < trajectory_columns.size(); ++i) u[trajectory_columns[i]] = cu[i];
-    j["final_state_units"] = u;
-  }
-  nlohmann::json ev = nlohmann::json::array();
-  for (const event_record& e : s.events) ev.push_back({{"name", e.name}, {"t", e.t}});
-  j["events"] = ev;
-  j["accepted_steps"] = s.accepted_steps;
-  j["rejected_steps"] = s.rejected_steps;
-  j["rhs_evaluations"] = s.rhs_evaluations;
-  j["wall_time_s"] = s.wall_time;
-  j["partial_output"] = s.partial || s.failure.has_value();
-  if (!s.stop_reason.empty()) j["stop_reason"] = s.stop_reason;
-  if (s.failure)
-    j["failure"] = {{"reason", s.failure->reason},
-                    {"t", s.failure->t},
-                    {"dt", s.failure->dt},
-                    {"message", s.failure->message},
-                    {"last_state", s.failure->last_state}};
-  j["files"] = s.files;
-  return j;
-}
-
 /// @throws std::runtime_error when the file cannot be written.
-inline void write_summary_json(const std::filesystem::path& file, const run_summary& s) {
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-  out << to_json(s).dump(2) << "\n";
-  if (!out) throw std::runtime_error("error writing " + file.string());
-}
+STORESEP_DECL void write_summary_json(const std::filesystem::path& file, const run_summary& s);
 
 }  // namespace storesep::io::output
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/io/output/impl/summary_json.ipp"
+#endif

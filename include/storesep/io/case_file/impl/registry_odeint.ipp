@@ -1,16 +1,17 @@
+#pragma once
 // Boost.Odeint integrators x every controller that goes with them: the plain and error steppers
-// with storesep's controllers, the controlled and dense-output steppers with odeint_step_control.
-#include "registry.hpp"
+// with storesep's controllers, the controlled and dense-output steppers with odeint_step_control
+// (case_file/registry.hpp, core/config.hpp): compiled once in src/registry_odeint.cpp.
+
 #include "storesep/integrators/odeint.hpp"
+#include "storesep/io/case_file/registry.hpp"
+#include "storesep/io/case_file/run_with.hpp"
 
-namespace storesep::examples {
+namespace storesep::io::case_file {
 
-void add_odeint_pairs(io::case_file::policy_registry& reg) {
+STORESEP_DECL void add_odeint_pairs(policy_registry& reg) {
   using namespace integrators;
-  using io::case_file::controller_kind;
-  using io::case_file::named_controller;
-  using io::case_file::named_integrator;
-  io::case_file::add_legal_pairs(
+  add_legal_pairs(
       reg,
       std::tuple{named_integrator<odeint_rk4<double>>{"odeint_rk4"},
                  named_integrator<odeint_cash_karp54<double>>{"odeint_cash_karp54"},
@@ -26,4 +27,4 @@ void add_odeint_pairs(io::case_file::policy_registry& reg) {
                  named_controller<stepping::odeint_step_control<double>>{controller_kind::odeint_step_control}});
 }
 
-}  // namespace storesep::examples
+}  // namespace storesep::io::case_file

@@ -1,29 +1,30 @@
 #pragma once
-/// @file
-/// Reading the sections of report 002's engineering method from a case file: the store's
-/// geometry (`store.geometry`), the parent aircraft (`aircraft`), and the `slender_body` aero
-/// model with its flowfield (`aero.flowfield`). Same rules as `parse.hpp`: every field is
-/// checked where it is read, the first bad one throws `invalid_input` with its key path
-/// ("store.geometry.fins[0].count", "aircraft.surfaces[0].sections[1].chord"), unknown keys are
-/// errors. Geometric consistency that needs the whole configuration (fins on the body, pylon
-/// roots on wing panel edges, the store clear of the pylon at carriage) is checked by
-/// `build_slender_body.hpp` before anything runs.
-///
-/// Included at the end of `parse.hpp` (it uses `object_reader`).
+// The definitions of the slender-body sections of the case-file reader (core/config.hpp):
+// included by parse.hpp in the header-only form, compiled once in src/case_file_parse.cpp otherwise.
+//
+// Reading the sections of report 002's engineering method from a case file: the store's
+// geometry (`store.geometry`), the parent aircraft (`aircraft`), and the `slender_body` aero
+// model with its flowfield (`aero.flowfield`). Same rules as `parse.hpp`: every field is
+// checked where it is read, the first bad one throws `invalid_input` with its key path
+// ("store.geometry.fins[0].count", "aircraft.surfaces[0].sections[1].chord"), unknown keys are
+// errors. Geometric consistency that needs the whole configuration (fins on the body, pylon
+// roots on wing panel edges, the store clear of the pylon at carriage) is checked by
+// `build_slender_body.hpp` before anything runs.
+//
+// (Declared in detail/json.hpp: they take the JSON reader `object_reader`.)
 
 #include <cctype>
 #include <cmath>
 #include <numbers>
 #include <string>
 
+#include "storesep/io/case_file/detail/json.hpp"
 #include "storesep/io/case_file/parse.hpp"
 
 namespace storesep::io::case_file {
-
 namespace detail {
-
 /// A required whole number in [lo, hi].
-inline int whole_number(object_reader& r, std::string_view key, int lo, int hi, std::string_view what,
+STORESEP_DECL int whole_number(object_reader& r, std::string_view key, int lo, int hi, std::string_view what,
                         std::optional<int> def = std::nullopt) {
   const std::string expected = std::string(what) + ": a whole number from " + std::to_string(lo) + " to " +
                                std::to_string(hi);
@@ -40,7 +41,7 @@ inline int whole_number(object_reader& r, std::string_view key, int lo, int hi, 
 
 /// A body-of-revolution profile: an array of segments laid end to end from the nose tip.
 /// Checks what `body_of_revolution` would reject, with the case file's key paths.
-inline std::vector<profile_segment_spec> parse_profile(object_reader& r, std::string_view key) {
+STORESEP_DECL std::vector<profile_segment_spec> parse_profile(object_reader& r, std::string_view key) {
   const json& a = array_at(r, key, "an array of profile segments {\"shape\", \"length\", \"radius\"}, nose first");
   std::vector<profile_segment_spec> out;
   double current = 0.0;  // radius at the end of the profile so far
@@ -86,7 +87,7 @@ inline std::vector<profile_segment_spec> parse_profile(object_reader& r, std::st
   return out;
 }
 
-inline fin_set_spec parse_fin_set(object_reader f) {
+STORESEP_DECL fin_set_spec parse_fin_set(object_reader f) {
   fin_set_spec s;
   s.count = whole_number(f, "count", 1, 8, "the number of fins in the set");
   const json& o = f.required("orientation", "the roll orientation \"+\" or \"x\"");
@@ -111,7 +112,7 @@ inline fin_set_spec parse_fin_set(object_reader f) {
 }
 
 /// "NACA 64A010" or "NACA 2412" (also without the prefix) into an airfoil spec.
-inline bool airfoil_from_name(std::string name, airfoil_spec& a) {
+STORESEP_DECL bool airfoil_from_name(std::string name, airfoil_spec& a) {
   std::string n;
   for (char c : name)
     if (c != ' ' && c != '-') n += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -139,7 +140,7 @@ inline bool airfoil_from_name(std::string name, airfoil_spec& a) {
   return false;
 }
 
-inline airfoil_spec parse_airfoil(object_reader a) {
+STORESEP_DECL airfoil_spec parse_airfoil(object_reader a) {
   airfoil_spec s;
   if (a.has("name")) {
     const std::string name = a.text("name", "an airfoil name such as \"NACA 64A010\" or \"NACA 2412\"");
@@ -177,14 +178,14 @@ inline airfoil_spec parse_airfoil(object_reader a) {
   return s;
 }
 
-inline spacing_kind parse_spacing(object_reader& r, std::string_view key) {
+STORESEP_DECL spacing_kind parse_spacing(object_reader& r, std::string_view key) {
   return r.choice<spacing_kind>(key, {{"uniform", spacing_kind::uniform},
                                       {"cosine", spacing_kind::cosine},
                                       {"half_cosine_tip", spacing_kind::half_cosine_tip}},
                                 spacing_kind::uniform);
 }
 
-inline surface_spec parse_surface(object_reader s, std::size_t index) {
+STORESEP_DECL surface_spec parse_surface(object_reader s, std::size_t index) {
   surface_spec o;
   o.name = s.text_or("name", "surface " + std::to_string(index + 1), "a surface name");
   if (o.name.empty()) throw invalid_input(s.key_path("name"), "\"\"", "a non-empty surface name");
@@ -214,7 +215,7 @@ inline surface_spec parse_surface(object_reader s, std::size_t index) {
   return o;
 }
 
-inline aircraft_body_spec parse_aircraft_body(object_reader b, std::size_t index) {
+STORESEP_DECL aircraft_body_spec parse_aircraft_body(object_reader b, std::size_t index) {
   aircraft_body_spec o;
   o.name = b.text_or("name", "body " + std::to_string(index + 1), "a body name");
   o.kind = b.choice<body_kind_spec>("kind", {{"fuselage", body_kind_spec::fuselage},
@@ -234,9 +235,7 @@ inline aircraft_body_spec parse_aircraft_body(object_reader b, std::size_t index
 }
 
 }  // namespace detail
-
-/// `store.geometry`: {"body": [segments], "fins": [fin sets]}.
-inline store_geometry_spec parse_store_geometry(object_reader r) {
+STORESEP_DECL store_geometry_spec parse_store_geometry(object_reader r) {
   store_geometry_spec g;
   g.body = detail::parse_profile(r, "body");
   if (const json* f = r.optional("fins")) {
@@ -249,8 +248,7 @@ inline store_geometry_spec parse_store_geometry(object_reader r) {
   return g;
 }
 
-/// `aircraft`: {"surfaces": [...], "bodies": [...], "reference_area", "options"}.
-inline aircraft_spec parse_aircraft(object_reader r) {
+STORESEP_DECL aircraft_spec parse_aircraft(object_reader r) {
   using namespace detail;
   aircraft_spec a;
   if (const json* s = r.optional("surfaces")) {
@@ -286,8 +284,7 @@ inline aircraft_spec parse_aircraft(object_reader r) {
   return a;
 }
 
-/// The keys of `aero` for model "slender_body": "CA", "options", "flowfield".
-inline void parse_slender_body(object_reader& r, slender_body_spec& s) {
+STORESEP_DECL void parse_slender_body(object_reader& r, slender_body_spec& s) {
   using namespace detail;
   s.axial_force_coefficient = r.checked("CA", dimension::dimensionless, finite,
                                         "the axial-force coefficient CA (report 002's one aerodynamic input), finite");

@@ -1,5 +1,7 @@
 #pragma once
-// The native integrators under their case-file names (policy_names.hpp).
+/// @file
+/// The native integrators under their case-file names (policy_names.hpp), as the list
+/// `add_legal_pairs` (run_with.hpp) takes: the registry's native rows (registry.hpp).
 
 #include <tuple>
 
@@ -8,11 +10,10 @@
 #include "storesep/integrators/sixdof_split.hpp"
 #include "storesep/io/case_file/run_with.hpp"
 
-namespace storesep::examples {
+namespace storesep::io::case_file {
 
 inline auto native_integrators() {
   using namespace integrators;
-  using io::case_file::named_integrator;
   return std::tuple{named_integrator<classic_rk4<double>>{"classic_rk4"},
                     named_integrator<three_quarter_rk2<double>>{"three_quarter_rk2"},
                     named_integrator<lie_rk4<double>>{"lie_rk4"},
@@ -22,4 +23,4 @@ inline auto native_integrators() {
                     named_integrator<adams_bashforth_moulton4<double>>{"adams_bashforth_moulton4"}};
 }
 
-}  // namespace storesep::examples
+}  // namespace storesep::io::case_file

@@ -1,0 +1,443 @@
+#pragma once
+// The definitions of case_file/write.hpp (core/config.hpp): included by the header in the header-only
+// form, compiled once in src/case_file_write.cpp otherwise.
+
+#include "storesep/io/case_file/write.hpp"
+
+#include <cmath>
+#include <fstream>
+
+#include "storesep/io/case_file/detail/json.hpp"
+
+namespace storesep::io::case_file {
+namespace detail {
+
+using json_t = nlohmann::json;
+
+STORESEP_DECL json_t radians(double v) { return json_t{{"value", v}, {"unit", "rad"}}; }
+
+STORESEP_DECL json_t radians_per_second(double v) { return json_t{{"value", v}, {"unit", "rad/s"}}; }
+
+STORESEP_DECL json_t array3(const triple& t) { return json_t::array({t[0], t[1], t[2]}); }
+
+STORESEP_DECL const char* ejector_name(ejector_kind k) {
+  switch (k) {
+    case ejector_kind::none: return "none";
+    case ejector_kind::initial_separation: return "initial_separation";
+    case ejector_kind::pistons: return "pistons";
+    case ejector_kind::imposed_stroke: return "imposed_stroke";
+    case ejector_kind::prescribed_motion: return "prescribed_motion";
+  }
+  return "none";
+}
+
+STORESEP_DECL const char* profile_shape_name(profile_shape k) {
+  switch (k) {
+    case profile_shape::tangent_ogive_nose: return "tangent_ogive_nose";
+    case profile_shape::conical_nose: return "conical_nose";
+    case profile_shape::cylinder: return "cylinder";
+    case profile_shape::frustum: return "frustum";
+    case profile_shape::tangent_ogive_boattail: return "tangent_ogive_boattail";
+  }
+  return "cylinder";
+}
+
+STORESEP_DECL json_t profile_json(const std::vector<profile_segment_spec>& p) {
+  json_t a = json_t::array();
+  for (const profile_segment_spec& s : p) {
+    json_t j{{"shape", profile_shape_name(s.shape)}, {"length", s.length}};
+    if (s.shape != profile_shape::cylinder) j["radius"] = s.radius;
+    a.push_back(j);
+  }
+  return a;
+}
+
+STORESEP_DECL json_t store_geometry_json(const store_geometry_spec& g) {
+  json_t fins = json_t::array();
+  for (const fin_set_spec& f : g.fins)
+    fins.push_back(json_t{{"count", f.count},
+                          {"orientation", f.orientation == fin_orientation::plus ? "+" : "x"},
+                          {"root_chord", f.root_chord},
+                          {"tip_chord", f.tip_chord},
+                          {"semispan", f.semispan},
+                          {"leading_edge_sweep", radians(f.leading_edge_sweep)},
+                          {"root_leading_edge_station", f.root_leading_edge_station}});
+  return json_t{{"body", profile_json(g.body)}, {"fins", fins}};
+}
+
+STORESEP_DECL const char* spacing_name(spacing_kind k) {
+  switch (k) {
+    case spacing_kind::uniform: return "uniform";
+    case spacing_kind::cosine: return "cosine";
+    case spacing_kind::half_cosine_tip: return "half_cosine_tip";
+  }
+  return "uniform";
+}
+
+STORESEP_DECL json_t airfoil_json(const airfoil_spec& a) {
+  json_t j;
+  j["thickness"] = a.thickness == thickness_form::naca_64a          ? "naca_64a"
+                   : a.thickness == thickness_form::naca_four_digit ? "naca_four_digit"
+                                                                    : "ogive_flat_ogive";
+  j["thickness_ratio"] = a.thickness_ratio;
+  if (a.thickness == thickness_form::naca_four_digit) j["closed_trailing_edge"] = a.closed_trailing_edge;
+  if (a.thickness == thickness_form::ogive_flat_ogive) {
+    j["nose_fraction"] = a.nose_fraction;
+    j["tail_fraction"] = a.tail_fraction;
+  }
+  j["camber"] = a.camber == camber_form::none ? "none" : "naca_four_digit";
+  if (a.camber == camber_form::naca_four_digit) {
+    j["max_camber"] = a.max_camber;
+    j["max_camber_position"] = a.max_camber_position;
+  }
+  return j;
+}
+
+STORESEP_DECL json_t aircraft_json(const aircraft_spec& a) {
+  json_t surfaces = json_t::array();
+  for (const surface_spec& s : a.surfaces) {
+    json_t sections = json_t::array();
+    for (const section_spec& c : s.sections)
+      sections.push_back(json_t{{"leading_edge_A", array3(c.leading_edge_A)},
+                                {"chord", c.chord},
+                                {"incidence", radians(c.incidence)},
+                                {"airfoil", airfoil_json(c.airfoil)}});
+    surfaces.push_back(json_t{{"name", s.name},
+                              {"kind", s.kind == surface_kind_spec::wing ? "wing" : "pylon"},
+                              {"mirrored", s.mirrored},
+                              {"sections", sections},
+                              {"chordwise_panels", s.chordwise_panels},
+                              {"spanwise_panels", s.spanwise_panels},
+                              {"chordwise_spacing", spacing_name(s.chordwise_spacing)},
+                              {"spanwise_spacing", spacing_name(s.spanwise_spacing)}});
+  }
+  json_t bodies = json_t::array();
+  for (const aircraft_body_spec& b : a.bodies)
+    bodies.push_back(json_t{{"name", b.name},
+                            {"kind", b.kind == body_kind_spec::fuselage ? "fuselage"
+                                     : b.kind == body_kind_spec::rack   ? "rack"
+                                                                        : "store"},
+                            {"profile", profile_json(b.profile)},
+                            {"nose_A", array3(b.nose_A)},
+                            {"nose_direction_A", array3(b.nose_direction_A)},
+                            {"incidence_doublets", b.incidence_doublets}});
+  const aircraft_options_spec& o = a.options;
+  return json_t{{"surfaces", surfaces},
+                {"bodies", bodies},
+                {"reference_area", a.reference_area},
+                {"options",
+                 {{"vortex_core_fraction", o.vortex_core_fraction},
+                  {"thickness_sources", o.thickness_sources},
+                  {"fuselage_images", o.fuselage_images},
+                  {"body_sources", o.body_sources == body_source_kind::surface_tangency ? "surface_tangency" : "slender_body"},
+                  {"body_segments", o.body_segments}}}};
+}
+
+STORESEP_DECL const char* flowfield_name(flowfield_kind k) {
+  switch (k) {
+    case flowfield_kind::uniform: return "uniform";
+    case flowfield_kind::vortex_lattice: return "vortex_lattice";
+    case flowfield_kind::grid: return "grid";
+  }
+  return "grid";
+}
+
+STORESEP_DECL void write_slender_body(const slender_body_spec& s, json_t& aero) {
+  aero["CA"] = s.axial_force_coefficient;
+  json_t o{{"viscous_crossflow", s.viscous_crossflow},
+           {"jorgensen_cos_half_alpha", s.jorgensen_cos_half_alpha},
+           {"buoyancy", s.buoyancy},
+           {"rotation_terms", s.rotation_terms},
+           {"fin_body_interference", s.fin_body_interference},
+           {"gauss_points_per_segment", s.gauss_points_per_segment},
+           {"afterbody", s.afterbody == afterbody_kind::none_aft_of_max_area ? "none_aft_of_max_area"
+                                                                            : "slender_body_to_base"}};
+  if (s.crossflow_eta) o["crossflow_eta"] = *s.crossflow_eta;
+  aero["options"] = o;
+  json_t f{{"model", flowfield_name(s.flowfield.model)}};
+  if (s.flowfield.model == flowfield_kind::grid) {
+    f["spacing"] = s.flowfield.spacing;
+    f["drop_distance"] = s.flowfield.drop_distance;
+    f["lateral_half_width"] = s.flowfield.lateral_half_width;
+    f["aft_drift"] = s.flowfield.aft_drift;
+    f["margin"] = s.flowfield.margin;
+    f["path_tolerance"] = s.flowfield.path_tolerance;
+    f["max_nodes"] = s.flowfield.max_nodes;
+  }
+  aero["flowfield"] = f;
+}
+
+}  // namespace detail
+STORESEP_DECL const char* flowfield_model_name(flowfield_kind k) { return detail::flowfield_name(k); }
+
+STORESEP_DECL const char* aero_model_name(aero_kind k) {
+  switch (k) {
+    case aero_kind::none: return "none";
+    case aero_kind::constant: return "constant";
+    case aero_kind::stability_derivatives: return "stability_derivatives";
+    case aero_kind::coefficient_history: return "coefficient_history";
+    case aero_kind::grid_table: return "grid_table";
+    case aero_kind::slender_body: return "slender_body";
+  }
+  return "none";
+}
+
+STORESEP_DECL const char* ejector_model_name(ejector_kind k) { return detail::ejector_name(k); }
+
+STORESEP_DECL nlohmann::json controller_json(const controller_spec& s) {
+  using detail::json_t;
+  json_t c;
+  c["model"] = std::string(name_of(s.model));
+  auto weights = [&] {
+    json_t w;
+    for (std::size_t i = 0; i < 6; ++i) w[coefficient_names[i]] = s.weights[i];
+    c["weights"] = w;
+  };
+  switch (s.model) {
+    case controller_kind::fixed: c["dt"] = s.dt; break;
+    case controller_kind::error_controlled:
+      c["tolerance"] = json_t{{"relative", s.relative},
+                              {"position", s.position},
+                              {"velocity", s.velocity},
+                              {"attitude", detail::radians(s.attitude)},
+                              {"angular_velocity", detail::radians_per_second(s.angular_velocity)}};
+      c["initial_dt"] = s.initial_dt;
+      c["safety"] = s.safety;
+      c["shrink_limit"] = s.shrink_limit;
+      c["grow_limit"] = s.grow_limit;
+      break;
+    case controller_kind::angular_rate_limit:
+      c["ratio"] = detail::radians(s.ratio);
+      c["dt_max"] = s.dt_max;
+      break;
+    case controller_kind::fuzzy_logic:
+      c["dt_min"] = s.dt_min;
+      c["dt_max"] = s.dt_max;
+      c["initial_dt"] = s.initial_dt;
+      c["cm_alpha"] = s.cm_alpha;
+      c["stability_scale"] = s.stability_scale;
+      c["lift_to_weight_scale"] = s.lift_to_weight_scale;
+      c["rate_low"] = s.rate_low;
+      c["rate_high"] = s.rate_high;
+      weights();
+      break;
+    case controller_kind::inverse_rate_law:
+      c["gain"] = s.gain;
+      c["dt_min"] = s.dt_min;
+      c["dt_max"] = s.dt_max;
+      c["initial_dt"] = s.initial_dt;
+      weights();
+      break;
+    case controller_kind::odeint_step_control: c["initial_dt"] = s.initial_dt; break;
+  }
+  return c;
+}
+
+STORESEP_DECL nlohmann::json integrator_json(const integrator_spec& s) {
+  const integrator_name* i = find_integrator(s.name);
+  if (i && i->adapts_own_step)
+    return nlohmann::json{{"name", s.name},
+                          {"tolerance", {{"absolute", s.absolute_tolerance}, {"relative", s.relative_tolerance}}}};
+  return s.name;
+}
+
+STORESEP_DECL nlohmann::json to_json(const case_spec& c) {
+  using detail::json_t;
+  json_t j;
+  j["schema"] = schema_name;
+  j["name"] = c.name;
+  j["description"] = c.description;
+  j["units"] = "SI";
+
+  json_t store;
+  store["mass"] = c.store.mass;
+  store["cg_from_nose"] = c.store.cg_from_nose;
+  store["inertia"] = json_t{{"Ixx", c.store.Ixx}, {"Iyy", c.store.Iyy}, {"Izz", c.store.Izz},
+                            {"Ixy", c.store.Ixy}, {"Ixz", c.store.Ixz}, {"Iyz", c.store.Iyz}};
+  if (c.store.mathematical_body) store["mathematical_body"] = true;
+  store["reference"] = json_t{{"area", c.store.reference_area}, {"length", c.store.reference_length}};
+  if (c.store.radius) store["radius"] = *c.store.radius;
+  if (c.store.length) store["length"] = *c.store.length;
+  if (c.store.geometry) store["geometry"] = detail::store_geometry_json(*c.store.geometry);
+  j["store"] = store;
+
+  j["carriage"] = json_t{{"attitude", {{"psi", detail::radians(c.carriage.psi)},
+                                       {"theta", detail::radians(c.carriage.theta)},
+                                       {"phi", detail::radians(c.carriage.phi)}}}};
+  if (c.carriage.cg_A) j["carriage"]["cg_A"] = detail::array3(*c.carriage.cg_A);
+
+  json_t flight;
+  switch (c.flight.input) {
+    case freestream_input::density_airspeed_mach:
+      flight["density"] = c.flight.density;
+      flight["airspeed"] = c.flight.airspeed;
+      flight["mach"] = c.flight.mach;
+      break;
+    case freestream_input::density_speed_of_sound_airspeed:
+      flight["density"] = c.flight.density;
+      flight["speed_of_sound"] = c.flight.speed_of_sound;
+      flight["airspeed"] = c.flight.airspeed;
+      break;
+    case freestream_input::altitude_mach:
+      flight["altitude"] = c.flight.altitude;
+      flight["mach"] = c.flight.mach;
+      break;
+    case freestream_input::altitude_airspeed:
+      flight["altitude"] = c.flight.altitude;
+      flight["airspeed"] = c.flight.airspeed;
+      break;
+  }
+  flight["angle_of_attack"] = detail::radians(c.flight.angle_of_attack);
+  flight["sideslip"] = detail::radians(c.flight.sideslip);
+  flight["flight_path_angle"] = detail::radians(c.flight.flight_path_angle);
+  if (c.flight.gravity) flight["gravity"] = *c.flight.gravity;
+  j["flight"] = flight;
+
+  json_t ej;
+  ej["model"] = detail::ejector_name(c.ejector.model);
+  switch (c.ejector.model) {
+    case ejector_kind::none: break;
+    case ejector_kind::initial_separation:
+      ej["offset"] = detail::array3(c.ejector.offset);
+      ej["velocity"] = detail::array3(c.ejector.velocity);
+      ej["angular_velocity"] = json_t::array({detail::radians_per_second(c.ejector.angular_velocity[0]),
+                                              detail::radians_per_second(c.ejector.angular_velocity[1]),
+                                              detail::radians_per_second(c.ejector.angular_velocity[2])});
+      break;
+    case ejector_kind::pistons: {
+      json_t ps = json_t::array();
+      for (const piston_spec& p : c.ejector.pistons) {
+        json_t q;
+        q["name"] = p.name;
+        q["station"] = p.station;
+        q["height_above_axis"] = p.height_above_axis;
+        q["lateral"] = p.lateral;
+        q["direction"] = detail::array3(p.direction_B);
+        if (p.constant_force) {
+          q["force"] = p.force;
+        } else {
+          json_t pts = json_t::array();
+          for (const auto& pt : p.curve) pts.push_back(json_t::array({pt[0], pt[1]}));
+          q["force_curve"] = json_t{{"argument", p.curve_argument == curve_argument_kind::stroke ? "stroke" : "time"},
+                                    {"points", pts}};
+        }
+        q["stroke"] = p.stroke;
+        q["stroke_measure"] = p.measure == stroke_measure_kind::pylon_z ? "pylon_z" : "piston_axis";
+        ps.push_back(q);
+      }
+      ej["pistons"] = ps;
+      break;
+    }
+    case ejector_kind::imposed_stroke:
+      ej["stroke"] = c.ejector.stroke;
+      ej["velocity"] = c.ejector.stroke_velocity;
+      break;
+    case ejector_kind::prescribed_motion: {
+      json_t rows = json_t::array();
+      for (const prescribed_row& r : c.ejector.table)
+        rows.push_back(json_t::array({r.t, r.x, r.y, r.z, detail::radians(r.psi), detail::radians(r.theta),
+                                      detail::radians(r.phi)}));
+      ej["table"] = rows;
+      ej["velocity_estimate"] =
+          c.ejector.estimate == velocity_estimate_kind::second_order ? "second_order" : "report_003_one_sided";
+      break;
+    }
+  }
+  j["ejector"] = ej;
+
+  json_t aero;
+  aero["model"] = aero_model_name(c.aero.model);
+  switch (c.aero.model) {
+    case aero_kind::none: break;
+    case aero_kind::slender_body: detail::write_slender_body(c.aero.slender_body, aero); break;
+    case aero_kind::constant: {
+      json_t k;
+      for (std::size_t i = 0; i < 6; ++i) k[coefficient_names[i]] = c.aero.constant[i];
+      aero["coefficients"] = k;
+      break;
+    }
+    case aero_kind::stability_derivatives: {
+      const stability_spec& d = c.aero.stability;
+      aero["derivatives"] = json_t{{"CA0", d.CA0},         {"CA_alpha2", d.CA_alpha2}, {"CN0", d.CN0},
+                                   {"CN_alpha", d.CN_alpha}, {"Cm0", d.Cm0},           {"Cm_alpha", d.Cm_alpha},
+                                   {"CY_beta", d.CY_beta}, {"Cn_beta", d.Cn_beta},     {"Cl0", d.Cl0},
+                                   {"Cl_beta", d.Cl_beta}};
+      break;
+    }
+    case aero_kind::coefficient_history: {
+      aero["t"] = c.aero.times;
+      for (std::size_t i = 0; i < 6; ++i) {
+        json_t col = json_t::array();
+        for (const coefficient_row& r : c.aero.rows) col.push_back(r[i]);
+        aero[coefficient_names[i]] = col;
+      }
+      break;
+    }
+    case aero_kind::grid_table: {
+      json_t axes = json_t::array();
+      for (const grid_axis_spec& a : c.aero.axes) {
+        const bool angle = a.name != "dx" && a.name != "dy" && a.name != "dz" && a.name != "mach";
+        json_t ax{{"name", a.name}, {"nodes", a.nodes}};
+        if (angle) ax["unit"] = "rad";
+        axes.push_back(ax);
+      }
+      aero["axes"] = axes;
+      json_t values = json_t::array();
+      for (const coefficient_row& r : c.aero.rows) values.push_back(json_t::array({r[0], r[1], r[2], r[3], r[4], r[5]}));
+      aero["values"] = values;
+      aero["captive_trajectory"] = c.aero.captive_trajectory;
+      break;
+    }
+  }
+  if (c.aero.model == aero_kind::coefficient_history || c.aero.model == aero_kind::grid_table)
+    aero["out_of_range"] = c.aero.out_of_range == range_policy::clamp ? "clamp" : "error";
+  if (c.aero.model != aero_kind::none && c.aero.damping)
+    aero["damping"] = json_t{{"Clp", c.aero.damping->Clp}, {"Cmq", c.aero.damping->Cmq}, {"Cnr", c.aero.damping->Cnr}};
+  j["aero"] = aero;
+  if (c.aircraft) j["aircraft"] = detail::aircraft_json(*c.aircraft);
+
+  j["integrator"] = integrator_json(c.integrator);
+  j["step_controller"] = controller_json(c.step_controller);
+
+  if (c.constraint) {
+    json_t k;
+    auto axes = [](const std::array<bool, 3>& h) {
+      json_t a = json_t::array();
+      for (int i = 0; i < 3; ++i)
+        if (h[static_cast<std::size_t>(i)]) a.push_back(std::string(1, static_cast<char>('x' + i)));
+      return a;
+    };
+    k["hold_translation"] = axes(c.constraint->hold_translation);
+    k["hold_rotation"] = axes(c.constraint->hold_rotation);
+    if (std::isfinite(c.constraint->release_time)) k["release_time"] = c.constraint->release_time;
+    if (std::isfinite(c.constraint->release_displacement)) k["release_displacement"] = c.constraint->release_displacement;
+    j["constraint"] = k;
+  }
+
+  json_t term;
+  term["end_time"] = c.termination.end_time;
+  if (std::isfinite(c.termination.max_distance_from_carriage))
+    term["max_distance_from_carriage"] = c.termination.max_distance_from_carriage;
+  if (std::isfinite(c.termination.max_step)) term["max_step"] = c.termination.max_step;
+  term["min_step"] = c.termination.min_step;
+  term["event_tolerance"] = c.termination.event_tolerance;
+  term["max_steps"] = c.termination.max_steps;
+  j["termination"] = term;
+
+  j["output"] = json_t{{"directory", c.output.directory},
+                       {"every_n_steps", c.output.every_n_steps},
+                       {"min_interval", c.output.min_interval},
+                       {"units", to_string(c.output.units)},
+                       {"plots", c.output.plots},
+                       {"max_bytes", c.output.max_bytes}};
+  return j;
+}
+
+STORESEP_DECL void write_case_file(const case_spec& c, const std::filesystem::path& file) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+  out << to_json(c).dump(2) << "\n";
+  if (!out) throw std::runtime_error("error writing " + file.string());
+}
+
+}  // namespace storesep::io::case_file
