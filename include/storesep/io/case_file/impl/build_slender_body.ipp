@@ -1,6 +1,6 @@
 #pragma once
 // The definitions of case_file/build_slender_body.hpp (core/config.hpp): included by the header in the header-only
-// form, compiled once in src/case_file_build.cpp otherwise.
+// form, compiled once in src/case_file_slender_body.cpp otherwise.
 
 #include "storesep/io/case_file/build_slender_body.hpp"
 
