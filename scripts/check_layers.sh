@@ -14,34 +14,28 @@
 set -euo pipefail
 root="${1:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}"
 cd "$root/include/storesep"
-layer_of() {
-  case "$1" in
-    core) echo 0 ;;
-    dynamics|environment|geometry) echo 1 ;;
-    loads) echo 2 ;;
-    aero|ejectors|constraints|integrators|stepping|analysis) echo 3 ;;
-    simulator) echo 4 ;;
-    io) echo 5 ;;
-    storesep) echo 6 ;;
-    separate_compilation) echo 7 ;;
-    *) echo "" ;;
-  esac
-}
-bad=0
-while IFS= read -r file; do
-  from="${file%%/*}"; from="${from%.hpp}"; [[ "$from" == version ]] && from=core
-  lf="$(layer_of "$from")"
-  if [[ -z "$lf" ]]; then echo "check_layers: $file: folder '$from' has no layer (add it to scripts/check_layers.sh)"; bad=1; continue; fi
-  while IFS= read -r line; do
-    target="$(sed -E 's|.*#[[:space:]]*include "storesep/([^"]+)".*|\1|' <<<"${line#*:}")"
-    to="${target%%/*}"; to="${to%.hpp}"; [[ "$to" == version ]] && to=core
-    lt="$(layer_of "$to")"
-    if [[ -z "$lt" ]]; then echo "check_layers: $file:${line%%:*} includes storesep/$target: no such layer"; bad=1; continue; fi
-    if (( lt > lf )) || { (( lt == lf )) && [[ "$to" != "$from" ]]; }; then
-      echo "check_layers: $file:${line%%:*} includes storesep/$target: '$from' (layer $lf) may not include '$to' (layer $lt)"
-      bad=1
-    fi
-  done < <(grep -n '^[[:space:]]*#[[:space:]]*include "storesep/' "$file" || true)
-done < <(find . -name '*.hpp' -o -name '*.ipp' | sed 's|^\./||' | sort)
-if (( bad )); then exit 1; fi
+# One pass: every storesep include of every header and implementation file, as
+# "file:line:text", judged by awk with the table above.
+find . \( -name '*.hpp' -o -name '*.ipp' \) | sed 's|^\./||' | sort |
+  xargs grep -Hn '^[[:space:]]*#[[:space:]]*include "storesep/' /dev/null |
+  awk -F: '
+    function folder(path,   f) { f = path; sub(/\/.*/, "", f); sub(/\.hpp$/, "", f); if (f == "version") f = "core"; return f }
+    BEGIN {
+      split("core:0 dynamics:1 environment:1 geometry:1 loads:2 aero:3 ejectors:3 constraints:3 integrators:3 " \
+            "stepping:3 analysis:3 simulator:4 io:5 storesep:6 separate_compilation:7", pairs, " ")
+      for (i in pairs) { split(pairs[i], kv, ":"); layer[kv[1]] = kv[2] }
+    }
+    {
+      file = $1; line = $2; text = $0; sub(/^[^:]*:[^:]*:/, "", text)
+      target = text; sub(/.*#[[:space:]]*include "storesep\//, "", target); sub(/".*/, "", target)
+      from = folder(file); to = folder(target)
+      if (!(from in layer)) { printf "check_layers: %s: folder '\''%s'\'' has no layer (add it to scripts/check_layers.sh)\n", file, from; bad = 1; next }
+      if (!(to in layer)) { printf "check_layers: %s:%s includes storesep/%s: no such layer\n", file, line, target; bad = 1; next }
+      lf = layer[from] + 0; lt = layer[to] + 0
+      if (lt > lf || (lt == lf && to != from)) {
+        printf "check_layers: %s:%s includes storesep/%s: '\''%s'\'' (layer %d) may not include '\''%s'\'' (layer %d)\n", file, line, target, from, lf, to, lt
+        bad = 1
+      }
+    }
+    END { exit bad }' || exit 1
 echo "check_layers: every include of include/storesep/ runs down the layers"

@@ -245,8 +245,8 @@ class rectilinear_table {
   std::size_t locate_all(const Point& point, std::array<axis_location<S>, max_dimensions>& at) const {
     const std::size_t n = static_cast<std::size_t>(std::distance(std::begin(point), std::end(point)));
     if (n != dimension())
-      throw invalid_input(name_ + ".query", detail::to_text(n) + " coordinates",
-                          detail::to_text(dimension()) + " (one per axis)");
+      throw invalid_input(name_ + ".query", storesep::detail::to_text(n) + " coordinates",
+                          storesep::detail::to_text(dimension()) + " (one per axis)");
     std::size_t base = 0, d = 0;
     for (auto it = std::begin(point); d < dimension(); ++it, ++d) {
       at[d] = axes_[d].locate(S(*it), name_);
@@ -281,7 +281,7 @@ class rectilinear_table {
   std::string describe_node(const std::vector<std::size_t>& index) const {
     std::string s;
     for (std::size_t d = 0; d < axes_.size(); ++d)
-      s += (d ? ", " : "") + axes_[d].name() + " = " + detail::to_text(axes_[d].nodes()[index[d]]);
+      s += (d ? ", " : "") + axes_[d].name() + " = " + storesep::detail::to_text(axes_[d].nodes()[index[d]]);
     return s;
   }
 

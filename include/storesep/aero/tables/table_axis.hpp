@@ -59,7 +59,7 @@ class table_axis {
       const std::string at = field + "[" + std::to_string(i) + "]";
       require(std::isfinite(nodes_[i]), at, nodes_[i], "a finite node");
       if (i > 0 && !(nodes_[i] > nodes_[i - 1]))
-        require(false, at, nodes_[i], "a node > the previous one, " + detail::to_text(nodes_[i - 1]),
+        require(false, at, nodes_[i], "a node > the previous one, " + storesep::detail::to_text(nodes_[i - 1]),
                 "axis nodes must be strictly increasing");
     }
     tolerance_ = 1e-12 * (nodes_.back() - nodes_.front());

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace storesep::aero::aircraft {
@@ -47,15 +48,14 @@ STORESEP_DECL critical_mach_estimate estimate_critical_mach(const aircraft_confi
 
 STORESEP_DECL std::optional<std::string> compressibility_warning(const critical_mach_estimate& e, double mach) {
   if (!(mach > e.mach_critical)) return std::nullopt;
+  // One text for the library's run_result::warnings and the case runner's output.
   std::ostringstream os;
-  os.precision(3);
-  os << "flight Mach number " << mach << " exceeds the estimated critical Mach number "
-     << e.mach_critical << " (surface '" << e.governing_surface << "', span station "
-     << e.governing_eta
-     << ", Korn equation with simple sweep theory): the flow about the aircraft is transonic, and "
-        "the vortex-lattice/source flowfield with the Prandtl-Glauert rule (report 002, valid up "
-        "to the critical speed) is outside its validity; results at this Mach number are "
-        "indicative only";
+  os << std::fixed << std::setprecision(2) << "M " << mach
+     << " exceeds the configuration's estimated critical Mach number " << std::setprecision(3) << e.mach_critical
+     << " (surface '" << e.governing_surface << "', span station " << std::setprecision(2) << e.governing_eta
+     << "; Korn's equation with simple sweep): the flow about the aircraft is transonic and the method "
+        "(report 002: vortex lattice and sources with the Prandtl-Glauert rule, valid up to the critical "
+        "speed) is outside its validity; results at this Mach number are indicative only";
   return os.str();
 }
 

@@ -143,12 +143,7 @@ STORESEP_DECL std::string fixed_text(double v, int digits) {
 
 }  // namespace detail
 STORESEP_DECL std::optional<std::string> critical_mach_warning(double mach, const aero::aircraft::critical_mach_estimate& e) {
-  if (!(mach > e.mach_critical)) return std::nullopt;
-  return "M " + detail::fixed_text(mach, 2) + " exceeds the configuration's estimated critical Mach " +
-         detail::fixed_text(e.mach_critical, 3) + " (surface '" + e.governing_surface + "', span station " +
-         detail::fixed_text(e.governing_eta, 2) +
-         "; Korn's equation with simple sweep): the method (report 002: vortex lattice with the "
-         "Prandtl-Glauert rule) is valid only below it; results are outside its validity";
+  return aero::aircraft::compressibility_warning(e, mach);  // the library's text, also in run_result::warnings
 }
 
 STORESEP_DECL slender_body_build build_slender_body(const case_spec& c, const flight_condition<double>& fc) {

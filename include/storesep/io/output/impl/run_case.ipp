@@ -2,6 +2,7 @@
 // The definitions of output/run_case.hpp (core/config.hpp): included by the header in the header-only
 // form, compiled once in src/case_file_output.cpp otherwise.
 
+#include <algorithm>
 #include "storesep/io/output/run_case.hpp"
 
 #include <chrono>
@@ -259,6 +260,13 @@ STORESEP_DECL int run_case(const run_request& req, const case_file::policy_regis
     sum.accepted_steps = result->accepted_steps;
     sum.rejected_steps = result->rejected_steps;
     sum.rhs_evaluations = result->rhs_evaluations;
+    // The model's own validity warnings (run_result::warnings), those the set-up did not give
+    // already (the critical-Mach text is the same in both).
+    for (const std::string& w : result->warnings)
+      if (std::find(sum.warnings.begin(), sum.warnings.end(), w) == sum.warnings.end()) {
+        sum.warnings.push_back(w);
+        err << "storesep_run: WARNING: " << comment_safe(w) << "\n";
+      }
     const int sig = interrupt_requested();
     if (result->status == run_status::stopped_by_monitor && sig != 0) {
       sum.status = "interrupted";
