@@ -18,6 +18,10 @@
 ///  6. the stateful policies commit (`on_step_accepted`), observers and monitors are called,
 ///     and the termination criteria decide whether to go on.
 ///
+/// Each step is a private member function (`propose`, `attempt`, `judge`, `check_divergence`,
+/// `locate_events`, `commit`, `conclude`) handing one `trial_step` value on; the policies are
+/// visited by `for_each_policy` in the orders of `simulator/policy_order.hpp`.
+///
 /// Order of evaluation inside one derivative call: see `simulator/system.hpp`.
 ///
 /// A run can stop at any accepted step (`run_options::max_steps`) and be continued from a
@@ -27,6 +31,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -35,6 +40,7 @@
 #include "storesep/core/policy_hooks.hpp"
 #include "storesep/core/restart_archive.hpp"
 #include "storesep/simulator/policies.hpp"
+#include "storesep/simulator/policy_order.hpp"
 #include "storesep/loads/run_context.hpp"
 #include "storesep/simulator/run_options.hpp"
 #include "storesep/simulator/run_result.hpp"
@@ -95,10 +101,8 @@ class simulator {
     rs_.carriage = carriage;
     rs_.x = carriage;
     initialise_policies();
-    hooks::adjust_initial_state(ejector_, rs_.x);
-    hooks::adjust_initial_state(aero_, rs_.x);
-    hooks::adjust_initial_state(constraint_, rs_.x);
-    hooks::adjust_initial_state(user_, rs_.x);
+    for_each_policy<policy_orders::state_changes>(
+        [&](auto& policy, auto) { hooks::adjust_initial_state(policy, rs_.x); });
     validate_state(rs_.x, "initial_state (after the ejector's and constraint's adjustments)");
     integrator_.reset();
     {
@@ -112,7 +116,7 @@ class simulator {
     // limit) ends the run there: events fire on sign changes only, so the loop never would.
     const bool at_distance =
         std::isfinite(opts.max_distance_from_carriage) &&
-        event_value({event_source::distance, 0, {}}, rs_.t, rs_.x, opts) <= 0.0;
+        event_value(distance_event(), rs_.t, rs_.x, opts) <= 0.0;
     if (at_distance) rs_.events.push_back({"distance from carriage reached", value_of(rs_.t)});
     // A monitor may end the run at carriage already (a store that starts in collision).
     const monitor_verdict v0 = notify(obs, S(0), at_distance, at_distance);
@@ -184,11 +188,30 @@ class simulator {
     std::vector<event_record> events;
   };
 
-  enum class event_source { ejector, aero, constraint, user_loads, distance };
+  /// An event function: of a policy (its role and index), or the distance criterion of the run
+  /// options when `policy` is empty.
   struct event_ref {
-    event_source source;
+    std::optional<policy_role> policy;
     std::size_t index;
     std::string name;
+  };
+
+  /// The event functions of a run and their values at both ends of the trial step.
+  struct event_scan {
+    std::vector<event_ref> events;
+    std::vector<double> g0, g1;  ///< g_i(t, x) at the start and at the end of the step
+  };
+
+  /// One step in the making, handed from part to part of the loop (propose → attempt → judge →
+  /// locate events → commit). Nothing of it outlives the step.
+  struct trial_step {
+    S h;                 ///< the step: the clipped proposal, then the step taken, then up to an event
+    double remaining;    ///< end time − t at the start [s]
+    bool lands_on_end;   ///< the step ends at run.end_time exactly
+    bool prescribed = false;                ///< the ejector's motion replaces integration (report 003 E.2)
+    std::optional<integrator_type> saved{};  ///< the integrator before the attempt
+    step_outcome<S> out{};                  ///< the attempted state, its error estimate, dt taken
+    step_decision<S> decision{};            ///< the controller's verdict and next proposal
   };
 
   /// `tolerance`: on the quaternion's norm (1e-9 for a state given; a restored one may carry
@@ -200,54 +223,67 @@ class simulator {
             "a unit quaternion (norm 1 within " + detail::to_text(tolerance) + ")");
   }
 
+  /// The policy of a role (const or not, as `self`).
+  template <policy_role R, class Self>
+  static auto& policy_of(Self& self) {
+    if constexpr (R == policy_role::integrator) return self.integrator_;
+    else if constexpr (R == policy_role::step_controller) return self.controller_;
+    else if constexpr (R == policy_role::aero_model) return self.aero_;
+    else if constexpr (R == policy_role::ejector) return self.ejector_;
+    else if constexpr (R == policy_role::constraint) return self.constraint_;
+    else return self.user_;
+  }
+
+  template <class Order, class Self, class F>
+  static void visit_policies(Self& self, F& f) {
+    [&]<policy_role... R>(policy_order<R...>) { (f(policy_of<R>(self), role_tag<R>{}), ...); }(Order{});
+  }
+
+  /// `f(policy, role_tag)` for each policy, in `Order` (`simulator/policy_order.hpp`).
+  template <class Order, class F>
+  void for_each_policy(F&& f) {
+    visit_policies<Order>(*this, f);
+  }
+  template <class Order, class F>
+  void for_each_policy(F&& f) const {
+    visit_policies<Order>(*this, f);
+  }
+
   void initialise_policies() {
     const run_context<S> ctx{flight_, store_, rs_.carriage, S(0)};
-    hooks::initialise(aero_, ctx);
-    hooks::initialise(ejector_, ctx);
-    hooks::initialise(constraint_, ctx);
-    hooks::initialise(user_, ctx);
-    hooks::initialise(controller_, ctx);
+    for_each_policy<policy_orders::commit>([&](auto& policy, auto) { hooks::initialise(policy, ctx); });
   }
+
+  static event_ref distance_event() { return {std::nullopt, 0, "distance from carriage reached"}; }
 
   std::vector<event_ref> catalogue(const run_options& o) const {
     std::vector<event_ref> ev;
-    auto add = [&](event_source src, const auto& policy) {
+    for_each_policy<policy_orders::state_changes>([&](const auto& policy, auto role) {
       for (std::size_t i = 0; i < hooks::event_count(policy); ++i)
-        ev.push_back({src, i, std::string(hooks::event_name(policy, i))});
-    };
-    add(event_source::ejector, ejector_);
-    add(event_source::aero, aero_);
-    add(event_source::constraint, constraint_);
-    add(event_source::user_loads, user_);
-    if (std::isfinite(o.max_distance_from_carriage))
-      ev.push_back({event_source::distance, 0, "distance from carriage reached"});
+        ev.push_back({decltype(role)::value, i, std::string(hooks::event_name(policy, i))});
+    });
+    if (std::isfinite(o.max_distance_from_carriage)) ev.push_back(distance_event());
     return ev;
   }
 
   double event_value(const event_ref& e, const S& t, const rigid_body_state<S>& x,
                      const run_options& o) const {
-    switch (e.source) {
-      case event_source::ejector: return value_of(hooks::event_function(ejector_, e.index, t, x));
-      case event_source::aero: return value_of(hooks::event_function(aero_, e.index, t, x));
-      case event_source::constraint:
-        return value_of(hooks::event_function(constraint_, e.index, t, x));
-      case event_source::user_loads: return value_of(hooks::event_function(user_, e.index, t, x));
-      case event_source::distance: {
-        const double d = o.max_distance_from_carriage;
-        return d * d - value_of((x.p_WB_W - rs_.carriage.p_WB_W).squaredNorm());
-      }
+    if (!e.policy) {
+      const double d = o.max_distance_from_carriage;
+      return d * d - value_of((x.p_WB_W - rs_.carriage.p_WB_W).squaredNorm());
     }
-    return 1.0;
+    double g = 1.0;
+    for_each_policy<policy_orders::state_changes>([&](const auto& policy, auto role) {
+      if (decltype(role)::value == *e.policy) g = value_of(hooks::event_function(policy, e.index, t, x));
+    });
+    return g;
   }
 
   void fire(const event_ref& e, const S& t, rigid_body_state<S>& x) {
-    switch (e.source) {
-      case event_source::ejector: hooks::on_event(ejector_, e.index, t, x); break;
-      case event_source::aero: hooks::on_event(aero_, e.index, t, x); break;
-      case event_source::constraint: hooks::on_event(constraint_, e.index, t, x); break;
-      case event_source::user_loads: hooks::on_event(user_, e.index, t, x); break;
-      case event_source::distance: break;
-    }
+    if (!e.policy) return;
+    for_each_policy<policy_orders::state_changes>([&](auto& policy, auto role) {
+      if (decltype(role)::value == *e.policy) hooks::on_event(policy, e.index, t, x);
+    });
   }
 
   static std::string state_text(const rigid_body_state<S>& x) {
@@ -268,40 +304,39 @@ class simulator {
 
   /// A re-taken step of exactly h (event location): `step_exact` when the integrator adapts
   /// its own step and has one (an odeint controlled stepper), `step` otherwise.
-  step_outcome<S> attempt(integrator_type& integ, system_type& sys, const S& h) {
+  step_outcome<S> retake(integrator_type& integ, system_type& sys, const S& h) {
     if constexpr (requires { integ.step_exact(sys, rs_.x, rs_.t, h); })
       return integ.step_exact(sys, rs_.x, rs_.t, h);
     else
       return integ.step(sys, rs_.x, rs_.t, h);
   }
 
-  /// The state at t + tau within the attempted step: dense output when the integrator has
-  /// it, otherwise a fresh trial step from the saved integrator.
-  rigid_body_state<S> state_within_step(const integrator_type& saved, integrator_type& stepped,
-                                        system_type& sys, const S& tau) {
+  /// The state at t + tau within the step: the prescribed motion when it replaces integration,
+  /// dense output when the integrator has it, otherwise a fresh trial step from the saved
+  /// integrator.
+  rigid_body_state<S> state_within_step(const trial_step& s, system_type& sys, const S& tau) {
     if constexpr (hooks::can_prescribe_motion<ejector_type, S>())
-      if (prescribing_) return *ejector_.prescribed_state(S(rs_.t + tau), rs_.x);
-    if constexpr (requires { stepped.interpolate(rs_.t + tau); }) {
-      (void)saved;
-      return stepped.interpolate(rs_.t + tau);
+      if (s.prescribed) return *ejector_.prescribed_state(S(rs_.t + tau), rs_.x);
+    if constexpr (requires { integrator_.interpolate(rs_.t + tau); }) {
+      (void)s;
+      return integrator_.interpolate(rs_.t + tau);
     } else {
-      (void)stepped;
-      integrator_type trial = saved;
-      return attempt(trial, sys, tau).state;
+      integrator_type trial = *s.saved;
+      return retake(trial, sys, tau).state;
     }
   }
 
   /// Earliest τ in (0, h] where event e goes from > 0 to ≤ 0 (right end of the final bracket).
-  S locate(const event_ref& e, double g0, double g1, const integrator_type& saved,
-           integrator_type& stepped, system_type& sys, const S& h, const run_options& o) {
-    double a = 0.0, b = value_of(h), fa = g0, fb = g1;
+  S locate(const event_ref& e, double g0, double g1, const trial_step& s, system_type& sys,
+           const run_options& o) {
+    double a = 0.0, b = value_of(s.h), fa = g0, fb = g1;
     int side = 0;
     for (int it = 0; it < 200; ++it) {
       if (b - a <= o.event_tolerance) return S(b);
       double tau = b - fb * (b - a) / (fb - fa);  // regula falsi
       const double w = b - a;
       if (!(tau > a + 0.01 * w && tau < b - 0.01 * w)) tau = a + 0.5 * w;  // keep it inside
-      const rigid_body_state<S> xs = state_within_step(saved, stepped, sys, S(tau));
+      const rigid_body_state<S> xs = state_within_step(s, sys, S(tau));
       const double f = event_value(e, rs_.t + S(tau), xs, o);
       if (f > 0.0) {
         a = tau;
@@ -315,7 +350,7 @@ class simulator {
         side = 1;
       }
     }
-    fail(integration_failure::event_location, h,
+    fail(integration_failure::event_location, s.h,
          "could not locate event '" + e.name + "' to " + detail::to_text(o.event_tolerance) + " s");
   }
 
@@ -350,167 +385,208 @@ class simulator {
     return verdict;
   }
 
+  // --- One step of the loop, in the order of the file comment (steps 1–6). ---
+
+  /// Step 1: the controller's proposal, clipped to run.max_step and to the end time; below
+  /// run.min_step it is a step-size underflow.
+  trial_step propose(const run_options& o) const {
+    const S end_time = S(o.end_time);
+    S h = rs_.h;
+    if (!(value_of(h) >= o.min_step))
+      fail(integration_failure::step_size_underflow, h,
+           "the controller proposed dt = " + detail::to_text(value_of(h)) +
+               " s, below run.min_step = " + detail::to_text(o.min_step) + " s");
+    if (value_of(h) > o.max_step) h = S(o.max_step);
+    bool lands_on_end = false;
+    const double remaining = value_of(end_time - rs_.t);
+    // Stretch the step by up to 1e-6 rather than leave a sliver: t accumulates round-off of
+    // about N eps T, so N fixed steps of T/N would otherwise end with a step of ~1e-13 s.
+    if (value_of(h) >= remaining * (1.0 - 1e-6)) {
+      h = end_time - rs_.t;
+      lands_on_end = true;
+    }
+    return trial_step{.h = h, .remaining = remaining, .lands_on_end = lands_on_end};
+  }
+
+  /// Step 5, first half: the event functions at the start of the step.
+  void scan_start(event_scan& ev, const run_options& o) const {
+    for (std::size_t i = 0; i < ev.events.size(); ++i)
+      ev.g0[i] = event_value(ev.events[i], rs_.t, rs_.x, o);
+  }
+
+  /// Step 2: one attempt with the integrator, or the prescribed motion, which replaces
+  /// integration (report 003 E.2); NaN/Inf in the result is an `integration_error`.
+  void attempt(trial_step& s, system_type& sys) {
+    s.saved.emplace(integrator_);
+    if constexpr (hooks::can_prescribe_motion<ejector_type, S>()) {
+      if (auto p = ejector_.prescribed_state(S(rs_.t + s.h), rs_.x)) {
+        s.out.state = *p;
+        s.out.dt_taken = s.h;
+        s.prescribed = true;
+      }
+    }
+    if (!s.prescribed) s.out = integrator_.step(sys, rs_.x, rs_.t, s.h);
+    if (!is_finite(s.out.state))
+      fail(integration_failure::non_finite_state, s.h,
+           "the step produced NaN or Inf (state " + state_text(s.out.state) + ")");
+  }
+
+  /// Step 3, the verdict: the controller's decision on the attempt; a prescribed step is
+  /// accepted as offered (the loads a controller reads are evaluated all the same).
+  step_decision<S> controller_verdict(const trial_step& s, system_type& sys) {
+    load_breakdown<S> loads_after;
+    if constexpr (detail::controller_needs_loads<step_controller_type>())
+      loads_after = sys.breakdown(rs_.t + s.out.dt_taken, s.out.state);
+    int error_order = integrator_type::order;
+    if constexpr (requires { integrator_type::tableau::error_order; })
+      error_order = integrator_type::tableau::error_order;
+    else if constexpr (integrator_type::has_error_estimate)
+      error_order = integrator_type::order - 1;
+    const step_attempt<S> at{rs_.t, s.out.dt_taken, rs_.x, s.out.state,
+                             integrator_type::has_error_estimate ? &s.out.error : nullptr,
+                             error_order, s.out.accepted_by_integrator, s.out.suggested_dt,
+                             detail::controller_needs_loads<step_controller_type>() ? &loads_after : nullptr,
+                             rs_.previous_rejected};
+    return s.prescribed ? step_decision<S>{true, s.h} : controller_.decide(at);
+  }
+
+  /// Step 3: a rejection restores the integrator, counts, and returns false (the loop retries
+  /// with the controller's next proposal, which `propose` checks against run.min_step). On
+  /// acceptance `s.h` becomes the step taken.
+  bool judge(trial_step& s, system_type& sys, const run_options& o,
+             std::size_t& consecutive_rejections) {
+    s.decision = controller_verdict(s, sys);
+    if (!s.decision.accept) {
+      integrator_ = *s.saved;
+      rs_.h = s.decision.next_dt;
+      rs_.previous_rejected = true;
+      ++rs_.rejected;
+      if (++consecutive_rejections > o.max_consecutive_rejections)
+        fail(integration_failure::too_many_rejections, s.h,
+             detail::to_text(consecutive_rejections) + " consecutive rejected attempts");
+      return false;
+    }
+    consecutive_rejections = 0;
+    s.h = s.out.dt_taken;
+    if (!integrator_type::adapts_own_step && s.lands_on_end) s.h = S(o.end_time) - rs_.t;
+    // a self-adapting integrator may take less than it was offered (dense output)
+    if (integrator_type::adapts_own_step && value_of(s.h) < s.remaining * (1.0 - 1e-12))
+      s.lands_on_end = false;
+    return true;
+  }
+
+  /// Step 4: the divergence limits of run.divergence.
+  void check_divergence(const trial_step& s, const run_options& o) const {
+    const double pn = std::sqrt(value_of(s.out.state.p_WB_W.squaredNorm()));
+    const double vn = std::sqrt(value_of(s.out.state.v_WB_W.squaredNorm()));
+    const double wn = std::sqrt(value_of(s.out.state.w_WB_B.squaredNorm()));
+    if (pn > o.divergence.position || vn > o.divergence.velocity ||
+        wn > o.divergence.angular_velocity)
+      fail(integration_failure::diverging_state, s.h,
+           "|p_W| = " + detail::to_text(pn) + " m, |v_W| = " + detail::to_text(vn) +
+               " m/s, |w_B| = " + detail::to_text(wn) + " rad/s exceed run.divergence (state " +
+               state_text(s.out.state) + ")");
+  }
+
+  /// Step 5: where an event function goes from > 0 to ≤ 0 over the step, the step is shortened
+  /// to the earliest root (`locate`). Returns the events that fire at the end of the step.
+  std::vector<std::size_t> locate_events(trial_step& s, event_scan& ev, system_type& sys,
+                                         const run_options& o) {
+    std::vector<std::size_t> fired;
+    bool crossing = false;
+    for (std::size_t i = 0; i < ev.events.size(); ++i) {
+      ev.g1[i] = event_value(ev.events[i], rs_.t + s.h, s.out.state, o);
+      crossing = crossing || (ev.g0[i] > 0.0 && ev.g1[i] <= 0.0);
+    }
+    if (!crossing) return fired;
+    S tau_min = s.h;
+    for (std::size_t i = 0; i < ev.events.size(); ++i)
+      if (ev.g0[i] > 0.0 && ev.g1[i] <= 0.0) {
+        const S tau = locate(ev.events[i], ev.g0[i], ev.g1[i], s, sys, o);
+        if (value_of(tau) < value_of(tau_min)) tau_min = tau;
+      }
+    if (value_of(tau_min) < value_of(s.h)) shorten(s, sys, tau_min);
+    for (std::size_t i = 0; i < ev.events.size(); ++i)
+      if (ev.g0[i] > 0.0 && event_value(ev.events[i], rs_.t + s.h, s.out.state, o) <= 0.0)
+        fired.push_back(i);
+    return fired;
+  }
+
+  /// Step 5: the step cut to tau (the prescribed state, dense output, or a re-taken step).
+  void shorten(trial_step& s, system_type& sys, const S& tau) {
+    if (s.prescribed) {
+      s.out.state = state_within_step(s, sys, tau);
+    } else if constexpr (requires { integrator_.interpolate(rs_.t); }) {
+      s.out.state = integrator_.interpolate(rs_.t + tau);
+    } else {
+      integrator_ = *s.saved;
+      s.out = retake(integrator_, sys, tau);
+    }
+    s.h = tau;
+    s.lands_on_end = false;
+  }
+
+  /// Step 6, first half: the step is kept; the fired events run their `on_event` (the integrator
+  /// then restarts: multistep history) and the stateful policies commit. Returns whether the
+  /// distance criterion fired.
+  bool commit(const trial_step& s, const std::vector<std::size_t>& fired,
+              const std::vector<event_ref>& events, const run_options& o) {
+    rs_.t = s.lands_on_end ? S(o.end_time) : S(rs_.t + s.h);
+    rs_.x = s.out.state;
+    ++rs_.accepted;
+    rs_.previous_rejected = false;
+    rs_.h = s.decision.next_dt;
+    bool at_distance = false;
+    for (std::size_t i : fired) {
+      fire(events[i], rs_.t, rs_.x);
+      rs_.events.push_back({events[i].name, value_of(rs_.t)});
+      if (!events[i].policy) at_distance = true;
+    }
+    if (!fired.empty()) integrator_.reset();
+    for_each_policy<policy_orders::commit>(
+        [&](auto& policy, auto) { hooks::on_step_accepted(policy, rs_.t, rs_.x); });
+    return at_distance;
+  }
+
+  /// Step 6, second half: the termination criteria and the observers and monitors; the
+  /// run's status when it ends here.
+  template <class Tuple>
+  std::optional<run_status> conclude(const S& h, bool at_event, bool at_distance,
+                                     const run_options& o, Tuple& obs) {
+    std::optional<run_status> end;
+    if (at_distance) end = run_status::reached_distance;
+    if (!end && value_of(rs_.t) >= o.end_time) end = run_status::reached_end_time;
+    if (!end && rs_.accepted >= o.max_steps) end = run_status::reached_step_limit;
+    const monitor_verdict v = notify(obs, h, at_event, end.has_value());
+    if (v == monitor_verdict::collision)
+      end = run_status::collision;
+    else if (v == monitor_verdict::stop && !end)
+      end = run_status::stopped_by_monitor;
+    return end;
+  }
+
+  /// The time loop: steps 1–6 until a termination criterion holds.
   template <class Tuple>
   run_result<S> advance(const run_options& o, Tuple& obs) {
     system_type sys = make_system();
     sys.reset_evaluations(rs_.evaluations);
-    const std::vector<event_ref> events = catalogue(o);
-    std::vector<double> g0(events.size()), g1(events.size());
+    event_scan ev{catalogue(o), {}, {}};
+    ev.g0.resize(ev.events.size());
+    ev.g1.resize(ev.events.size());
     std::size_t consecutive_rejections = 0;
-    const S end_time = S(o.end_time);
-    run_status status = run_status::reached_end_time;
-    bool finished = false;
-
-    while (!finished) {
-      // 1. the proposal, clipped
-      S h = rs_.h;
-      if (!(value_of(h) >= o.min_step))
-        fail(integration_failure::step_size_underflow, h,
-             "the controller proposed dt = " + detail::to_text(value_of(h)) +
-                 " s, below run.min_step = " + detail::to_text(o.min_step) + " s");
-      if (value_of(h) > o.max_step) h = S(o.max_step);
-      bool lands_on_end = false;
-      const double remaining = value_of(end_time - rs_.t);
-      // Stretch the step by up to 1e-6 rather than leave a sliver: t accumulates round-off of
-      // about N eps T, so N fixed steps of T/N would otherwise end with a step of ~1e-13 s.
-      if (value_of(h) >= remaining * (1.0 - 1e-6)) {
-        h = end_time - rs_.t;
-        lands_on_end = true;
-      }
-      for (std::size_t i = 0; i < events.size(); ++i) g0[i] = event_value(events[i], rs_.t, rs_.x, o);
-
-      // 2. attempt (or the prescribed motion, which replaces integration: report 003 E.2)
-      const integrator_type saved = integrator_;
-      bool prescribed = false;
-      prescribing_ = false;
-      step_outcome<S> out;
-      if constexpr (hooks::can_prescribe_motion<ejector_type, S>()) {
-        if (auto p = ejector_.prescribed_state(S(rs_.t + h), rs_.x)) {
-          out.state = *p;
-          out.dt_taken = h;
-          prescribed = true;
-          prescribing_ = true;
-        }
-      }
-      if (!prescribed) out = integrator_.step(sys, rs_.x, rs_.t, h);
-      if (!is_finite(out.state))
-        fail(integration_failure::non_finite_state, h,
-             "the step produced NaN or Inf (state " + state_text(out.state) + ")");
-
-      // 3. judge
-      load_breakdown<S> loads_after;
-      if constexpr (detail::controller_needs_loads<step_controller_type>())
-        loads_after = sys.breakdown(rs_.t + out.dt_taken, out.state);
-      int error_order = integrator_type::order;
-      if constexpr (requires { integrator_type::tableau::error_order; })
-        error_order = integrator_type::tableau::error_order;
-      else if constexpr (integrator_type::has_error_estimate)
-        error_order = integrator_type::order - 1;
-      const step_attempt<S> at{rs_.t, out.dt_taken, rs_.x, out.state,
-                               integrator_type::has_error_estimate ? &out.error : nullptr,
-                               error_order, out.accepted_by_integrator, out.suggested_dt,
-                               detail::controller_needs_loads<step_controller_type>() ? &loads_after : nullptr,
-                               rs_.previous_rejected};
-      const step_decision<S> decision =
-          prescribed ? step_decision<S>{true, h} : controller_.decide(at);
-      if (!decision.accept) {
-        integrator_ = saved;
-        rs_.h = decision.next_dt;
-        rs_.previous_rejected = true;
-        ++rs_.rejected;
-        if (++consecutive_rejections > o.max_consecutive_rejections)
-          fail(integration_failure::too_many_rejections, h,
-               detail::to_text(consecutive_rejections) + " consecutive rejected attempts");
-        continue;
-      }
-      h = out.dt_taken;
-      if (!integrator_type::adapts_own_step && lands_on_end) h = end_time - rs_.t;
-      // a self-adapting integrator may take less than it was offered (dense output)
-      if (integrator_type::adapts_own_step && value_of(h) < remaining * (1.0 - 1e-12))
-        lands_on_end = false;
-
-      // 4. divergence
-      const double pn = std::sqrt(value_of(out.state.p_WB_W.squaredNorm()));
-      const double vn = std::sqrt(value_of(out.state.v_WB_W.squaredNorm()));
-      const double wn = std::sqrt(value_of(out.state.w_WB_B.squaredNorm()));
-      if (pn > o.divergence.position || vn > o.divergence.velocity ||
-          wn > o.divergence.angular_velocity)
-        fail(integration_failure::diverging_state, h,
-             "|p_W| = " + detail::to_text(pn) + " m, |v_W| = " + detail::to_text(vn) +
-                 " m/s, |w_B| = " + detail::to_text(wn) + " rad/s exceed run.divergence (state " +
-                 state_text(out.state) + ")");
-
-      // 5. events
-      std::vector<std::size_t> fired;
-      bool crossing = false;
-      for (std::size_t i = 0; i < events.size(); ++i) {
-        g1[i] = event_value(events[i], rs_.t + h, out.state, o);
-        crossing = crossing || (g0[i] > 0.0 && g1[i] <= 0.0);
-      }
-      if (crossing) {
-        S tau_min = h;
-        for (std::size_t i = 0; i < events.size(); ++i)
-          if (g0[i] > 0.0 && g1[i] <= 0.0) {
-            const S tau = locate(events[i], g0[i], g1[i], saved, integrator_, sys, h, o);
-            if (value_of(tau) < value_of(tau_min)) tau_min = tau;
-          }
-        if (value_of(tau_min) < value_of(h)) {
-          if (prescribed) {
-            out.state = state_within_step(saved, integrator_, sys, tau_min);
-          } else if constexpr (requires { integrator_.interpolate(rs_.t); }) {
-            out.state = integrator_.interpolate(rs_.t + tau_min);
-          } else {
-            integrator_ = saved;
-            out = attempt(integrator_, sys, tau_min);
-          }
-          h = tau_min;
-          lands_on_end = false;
-        }
-        for (std::size_t i = 0; i < events.size(); ++i)
-          if (g0[i] > 0.0 && event_value(events[i], rs_.t + h, out.state, o) <= 0.0) fired.push_back(i);
-      }
-
-      // 6. accept, fire, commit, observe, terminate
-      rs_.t = lands_on_end ? end_time : S(rs_.t + h);
-      rs_.x = out.state;
-      ++rs_.accepted;
-      consecutive_rejections = 0;
-      rs_.previous_rejected = false;
-      rs_.h = decision.next_dt;
-      for (std::size_t i : fired) {
-        fire(events[i], rs_.t, rs_.x);
-        rs_.events.push_back({events[i].name, value_of(rs_.t)});
-        if (events[i].source == event_source::distance) {
-          status = run_status::reached_distance;
-          finished = true;
-        }
-      }
-      if (!fired.empty()) integrator_.reset();
-      hooks::on_step_accepted(aero_, rs_.t, rs_.x);
-      hooks::on_step_accepted(ejector_, rs_.t, rs_.x);
-      hooks::on_step_accepted(constraint_, rs_.t, rs_.x);
-      hooks::on_step_accepted(user_, rs_.t, rs_.x);
-      hooks::on_step_accepted(controller_, rs_.t, rs_.x);
-
-      if (!finished && value_of(rs_.t) >= o.end_time) {
-        status = run_status::reached_end_time;
-        finished = true;
-      }
-      if (!finished && rs_.accepted >= o.max_steps) {
-        status = run_status::reached_step_limit;
-        finished = true;
-      }
-      const monitor_verdict v = notify(obs, h, !fired.empty(), finished);
-      if (v == monitor_verdict::collision) {
-        status = run_status::collision;
-        finished = true;
-      } else if (v == monitor_verdict::stop && !finished) {
-        status = run_status::stopped_by_monitor;
-        finished = true;
-      }
+    std::optional<run_status> end;
+    while (!end) {
+      trial_step s = propose(o);                                  // 1
+      scan_start(ev, o);                                          // 5, at the start
+      attempt(s, sys);                                            // 2
+      if (!judge(s, sys, o, consecutive_rejections)) continue;    // 3
+      check_divergence(s, o);                                     // 4
+      const std::vector<std::size_t> fired = locate_events(s, ev, sys, o);  // 5
+      const bool at_distance = commit(s, fired, ev.events, o);    // 6
+      end = conclude(s.h, !fired.empty(), at_distance, o, obs);
     }
     rs_.evaluations = sys.evaluations();
-    return result(status);
+    return result(*end);
   }
 
   run_result<S> result(run_status status) const {
@@ -554,12 +630,7 @@ class simulator {
   /// The mutable state of the policies.
   template <class Archive>
   void serialize_policies(Archive& ar) {
-    hooks::serialize_state(integrator_, ar);
-    hooks::serialize_state(controller_, ar);
-    hooks::serialize_state(aero_, ar);
-    hooks::serialize_state(ejector_, ar);
-    hooks::serialize_state(constraint_, ar);
-    hooks::serialize_state(user_, ar);
+    for_each_policy<policy_orders::restart>([&](auto& policy, auto) { hooks::serialize_state(policy, ar); });
   }
 
   mass_properties<S> store_;
@@ -571,7 +642,6 @@ class simulator {
   constraint_type constraint_;
   user_loads_type user_;
   run_state rs_{};
-  bool prescribing_ = false;  ///< the current step follows the ejector's prescribed motion
 };
 
 }  // namespace storesep
