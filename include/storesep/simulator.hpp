@@ -589,6 +589,8 @@ class simulator {
     return result(*end);
   }
 
+  /// The one place where a `run_result` is filled (from the loop's state): fields added to
+  /// `run_result` (e.g. warnings) are filled here.
   run_result<S> result(run_status status) const {
     run_result<S> r;
     r.status = status;
