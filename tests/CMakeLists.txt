@@ -25,7 +25,7 @@ target_precompile_headers(storesep_test_pch PRIVATE support/precompiled.hpp)
 file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS test_dirs)
   if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir} OR dir STREQUAL "support" OR dir STREQUAL "compile_fail"
-     OR dir STREQUAL "fuzz")
+     OR dir STREQUAL "fuzz" OR dir STREQUAL "header_only_check")
     continue()
   endif()
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
@@ -63,6 +63,16 @@ foreach(src IN LISTS compile_fail_sources)
            COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only ${compile_fail_includes} ${src})
   set_tests_properties("compile_fail: ${name}" PROPERTIES WILL_FAIL FALSE
                        PASS_REGULAR_EXPRESSION "${expected}")
+  # Its control twin: the same program with -DSTORESEP_COMPILE_FAIL_CONTROL (the one change that
+  # makes it right) must compile, so the test cannot pass on an unrelated error.
+  file(READ ${src} text)
+  if(NOT text MATCHES "STORESEP_COMPILE_FAIL_CONTROL")
+    message(FATAL_ERROR "${src}: a compile-fail test needs a control twin: an #ifdef STORESEP_COMPILE_FAIL_CONTROL "
+                        "branch that makes the program compile")
+  endif()
+  add_test(NAME "compile_fail: ${name} (control compiles)"
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -DSTORESEP_COMPILE_FAIL_CONTROL
+                   ${compile_fail_includes} ${src})
 endforeach()
 
 # The include direction of include/storesep/ (scripts/check_layers.sh), and a control that the
@@ -74,3 +84,39 @@ add_test(NAME "layers: the check fails on an include that runs up"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/support/layers_control.cmake)
 set_tests_properties("layers: the check fails on an include that runs up" PROPERTIES
                      PASS_REGULAR_EXPRESSION "core/frames.hpp:[0-9]+ includes storesep/simulator.hpp")
+
+# Every ```cpp block of README.md is a program: written to the build tree at configure time,
+# compiled against storesep::compiled and run, so the README's snippets cannot rot.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+file(READ ${PROJECT_SOURCE_DIR}/README.md readme_text)
+string(REPLACE ";" "<storesep-semicolon>" readme_text "${readme_text}")   # CMake lists split at ';'
+string(REGEX MATCHALL "```cpp\n[^`]*```" readme_snippets "${readme_text}")
+set(snippet_number 0)
+foreach(snippet IN LISTS readme_snippets)
+  math(EXPR snippet_number "${snippet_number} + 1")
+  string(REGEX REPLACE "^```cpp\n" "" snippet "${snippet}")
+  string(REGEX REPLACE "```$" "" snippet "${snippet}")
+  string(REPLACE "<storesep-semicolon>" ";" snippet "${snippet}")
+  set(snippet_file ${CMAKE_CURRENT_BINARY_DIR}/readme_snippets/readme_snippet_${snippet_number}.cpp)
+  file(CONFIGURE OUTPUT ${snippet_file} CONTENT "// README.md, cpp block ${snippet_number} (generated)\n${snippet}" @ONLY)
+  add_executable(storesep_readme_snippet_${snippet_number} ${snippet_file})
+  target_link_libraries(storesep_readme_snippet_${snippet_number} PRIVATE storesep::compiled storesep_warnings)
+  add_test(NAME "readme: snippet ${snippet_number}" COMMAND storesep_readme_snippet_${snippet_number})
+endforeach()
+if(snippet_number EQUAL 0)
+  message(FATAL_ERROR "README.md: no ```cpp block found for the README snippet tests")
+endif()
+
+# The header-only form (include/storesep/core/config.hpp): two translation units that include
+# every header with an implementation file (header_only_check/headers.hpp), linked without
+# storesep::compiled: a definition that is not `inline` fails to link; the program then checks a
+# small vortex lattice (header_only_check/a.cpp).
+# A link-time check of the header-only form: built in the Release configuration only (the
+# sanitizer build compiles the same definitions through storesep::compiled).
+if(NOT STORESEP_SANITIZE)
+  add_executable(storesep_header_only_check header_only_check/a.cpp header_only_check/b.cpp)
+  target_link_libraries(storesep_header_only_check PRIVATE storesep::storesep nlohmann_json::nlohmann_json
+                                                           storesep_warnings)
+  add_test(NAME "header_only: two translation units link and evaluate a vortex lattice"
+           COMMAND storesep_header_only_check)
+endif()

@@ -252,6 +252,10 @@ class simulator {
   void initialise_policies() {
     const run_context<S> ctx{flight_, store_, rs_.carriage, S(0)};
     for_each_policy<policy_orders::commit>([&](auto& policy, auto) { hooks::initialise(policy, ctx); });
+    warnings_.clear();
+    for_each_policy<policy_orders::warnings>([&](const auto& policy, auto) {
+      for (std::string& w : hooks::validity_warnings(policy, ctx)) warnings_.push_back(std::move(w));
+    });
   }
 
   static event_ref distance_event() { return {std::nullopt, 0, "distance from carriage reached"}; }
@@ -600,6 +604,7 @@ class simulator {
     r.rejected_steps = rs_.rejected;
     r.rhs_evaluations = rs_.evaluations;
     r.events = rs_.events;
+    r.warnings = warnings_;
     return r;
   }
 
@@ -644,6 +649,7 @@ class simulator {
   constraint_type constraint_;
   user_loads_type user_;
   run_state rs_{};
+  std::vector<std::string> warnings_;  ///< the policies' validity warnings for this run
 };
 
 }  // namespace storesep

@@ -31,6 +31,9 @@ using restart = policy_order<integrator, step_controller, aero_model, ejector, c
 /// `initialise` (the first bad configuration is the one reported) and `on_step_accepted`.
 using commit = policy_order<aero_model, ejector, constraint, user_loads, step_controller>;
 
+/// `validity_warnings`: the order of `run_result::warnings`.
+using warnings = policy_order<aero_model, ejector, constraint, user_loads>;
+
 /// The policies that may change the state: `adjust_initial_state` (each sees the state the one
 /// before it adjusted: an ejector's initial velocity before a constraint's hold), and the event
 /// catalogue with `on_event` (events of one step are recorded and fired in this order).
