@@ -120,6 +120,9 @@ endif()
 # sanitizer build compiles the same definitions through storesep::compiled).
 if(NOT STORESEP_SANITIZE)
   add_executable(storesep_header_only_check header_only_check/a.cpp header_only_check/b.cpp)
+  # A link check and a small lattice: unoptimised (-O0 after the build type's -O3) it costs
+  # about half the compile time.
+  target_compile_options(storesep_header_only_check PRIVATE -O0)
   target_link_libraries(storesep_header_only_check PRIVATE storesep::storesep nlohmann_json::nlohmann_json
                                                            storesep_warnings)
   add_test(NAME "header_only: two translation units link and evaluate a vortex lattice"

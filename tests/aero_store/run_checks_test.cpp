@@ -160,7 +160,7 @@ TEST_CASE("Above the configuration's critical Mach number the lattice run's resu
   const auto r = sim.run(wlad_carriage().carriage_state(f), short_run());
   INFO(r.warnings.size() << (r.warnings.empty() ? "" : ": " + r.warnings.front()));
   REQUIRE(r.warnings.size() == 1);
-  CHECK(has_warning(r, "exceeds the configuration's estimated critical Mach number"));
+  CHECK(has_warning(r, "exceeds the configuration's estimated critical Mach"));
   auto erased = make_sim<erased_policies>(f, io::any_aero_model<double>(m));
   CHECK(erased.run(wlad_carriage().carriage_state(f), short_run()).warnings == r.warnings);
 

@@ -9,3 +9,8 @@ add_executable(storesep_consumer_header_only main.cpp)
 target_link_libraries(storesep_consumer_header_only PRIVATE storesep::storesep nlohmann_json::nlohmann_json)
 add_executable(storesep_consumer_compiled main.cpp)
 target_link_libraries(storesep_consumer_compiled PRIVATE storesep::compiled)
+# The shipped case both programs read (the compiled one also runs it).
+foreach(t storesep_consumer_header_only storesep_consumer_compiled)
+  target_compile_definitions(${t} PRIVATE
+    STORESEP_CONSUMER_CASE="${CMAKE_CURRENT_SOURCE_DIR}/../../examples/cases/stroke_study_0_33ft.json")
+endforeach()

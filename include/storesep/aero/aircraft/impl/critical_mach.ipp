@@ -50,12 +50,11 @@ STORESEP_DECL std::optional<std::string> compressibility_warning(const critical_
   if (!(mach > e.mach_critical)) return std::nullopt;
   // One text for the library's run_result::warnings and the case runner's output.
   std::ostringstream os;
-  os << std::fixed << std::setprecision(2) << "M " << mach
-     << " exceeds the configuration's estimated critical Mach number " << std::setprecision(3) << e.mach_critical
-     << " (surface '" << e.governing_surface << "', span station " << std::setprecision(2) << e.governing_eta
-     << "; Korn's equation with simple sweep): the flow about the aircraft is transonic and the method "
-        "(report 002: vortex lattice and sources with the Prandtl-Glauert rule, valid up to the critical "
-        "speed) is outside its validity; results at this Mach number are indicative only";
+  os << std::fixed << std::setprecision(2) << "M " << mach << " exceeds the configuration's estimated critical Mach "
+     << std::setprecision(3) << e.mach_critical << " (surface '" << e.governing_surface << "', span station "
+     << std::setprecision(2) << e.governing_eta
+     << "; Korn's equation with simple sweep): the method (report 002: vortex lattice with the "
+        "Prandtl-Glauert rule) is valid only below it; results are outside its validity";
   return os.str();
 }
 
