@@ -6,6 +6,9 @@
 
 #include "lattice_cases.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 using aero::aircraft::body_source_method;
@@ -136,3 +139,5 @@ TEST_CASE("Imaging the wing lattice in the fuselage closes the fuselage surface 
   CHECK(with < 0.01);
   CHECK(without > 0.2);
 }
+
+}  // namespace STORESEP_UNITY_ID

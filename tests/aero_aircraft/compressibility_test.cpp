@@ -5,6 +5,9 @@
 
 #include "lattice_cases.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 
@@ -38,3 +41,5 @@ TEST_CASE("At high aspect ratio the lift slope scales with 1/beta (Prandtl-Glaue
   const double ratio = m7.flowfield(1.0, d).span_loading(0).front().cl / m0.flowfield(1.0, d).span_loading(0).front().cl;
   CHECK(ratio == Approx(1.0 / std::sqrt(1.0 - 0.49)).epsilon(3e-3));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -7,6 +7,9 @@
 #include "storesep/aero/aircraft/critical_mach.hpp"
 #include "storesep/aero/aircraft/wlad_configuration.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 using namespace storesep::aero::aircraft;
@@ -50,3 +53,5 @@ TEST_CASE("The WL/AD wing's critical Mach number is about 0.82 and M 0.95 is fla
   for (const auto& s : lifting.strips) if (s.surface_name == "wing") wing_min_4 = std::min(wing_min_4, s.mach_critical);
   CHECK(wing_min_4 < wing_min_0);
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -10,6 +10,9 @@
 #include "storesep/aero/flowfield/uniform_flowfield.hpp"
 #include "storesep/aero/store_path_samples.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 using aero::aircraft::aircraft_flowfield;
@@ -203,3 +206,5 @@ TEST_CASE("Refined at the store's load points along the path, the grid meets the
   CHECK(after.points > 5000);
   CHECK(g.node_count() < 10 * start);
 }
+
+}  // namespace STORESEP_UNITY_ID

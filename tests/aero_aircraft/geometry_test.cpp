@@ -12,6 +12,9 @@
 #include "storesep/geometry/airfoil_section.hpp"
 #include "storesep/geometry/lifting_surface.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::geometry;
 using storesep::test::field_of_error;
@@ -237,3 +240,5 @@ TEST_CASE("The WL/AD configuration has the open-literature planform (report 003 
   CHECK(d.store_nose_at_carriage_A().x() - d.store_cg_at_carriage_A().x() == Approx(1.417));
   CHECK_NOTHROW(c.validate());
 }
+
+}  // namespace STORESEP_UNITY_ID

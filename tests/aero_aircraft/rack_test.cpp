@@ -14,6 +14,9 @@
 #include "storesep/aero/aircraft/wlad_configuration.hpp"
 #include "storesep/geometry/ejector_rack.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::geometry;
 using storesep::test::field_of_error;
@@ -175,3 +178,5 @@ TEST_CASE("A TER with its shoulder stores, bottom store missing, displaces the f
   const aero::aircraft::aircraft_model mw(wp, 0.5);
   CHECK(mw.flowfield(V, 2.0 * units::degree).tangency_residual() < 1e-10);
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -7,6 +7,9 @@
 #include "lattice_cases.hpp"
 #include "storesep/aero/aircraft/wlad_configuration.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 
@@ -84,3 +87,5 @@ TEST_CASE("The thickness field obeys Goethert's rule u(M; x, z) = u_inc(x, beta 
     CHECK(u == Approx(exact).margin(0.015 * tau));
   }
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -13,6 +13,9 @@
 #include "support/validation_figure.hpp"
 #include "storesep/aero/aircraft/wlad_configuration.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 using aero::aircraft::lattice_panel;
@@ -324,3 +327,5 @@ TEST_CASE("The elliptic wing's span efficiency converges to 1 (Prandtl; Munk)",
   }
   for (std::size_t i = 2; i < es.size(); ++i) CHECK(std::abs(es[i] - es[i - 1]) < std::abs(es[i - 1] - es[i - 2]));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -9,6 +9,9 @@
 #include "lattice_cases.hpp"
 #include "storesep/aero/aircraft/wlad_configuration.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 using aero::aircraft::model_options;
@@ -232,3 +235,5 @@ TEST_CASE("Dihedral gives a stable rolling moment in sideslip, a planar wing non
   CHECK((f.circulation().head(half) - f.circulation().tail(half)).cwiseAbs().maxCoeff() <
         1e-12 * f.circulation().cwiseAbs().maxCoeff());
 }
+
+}  // namespace STORESEP_UNITY_ID

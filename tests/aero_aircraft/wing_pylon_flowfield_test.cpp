@@ -8,6 +8,9 @@
 #include "storesep/aero/aircraft/wlad_configuration.hpp"
 #include "storesep/aero/flowfield/concepts.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 
@@ -117,3 +120,5 @@ TEST_CASE("Batch and single-point evaluation agree and the disturbance decays fa
   CHECK(f.freestream_speed() == 200.0);
   CHECK(f.freestream_A().isApprox(aero::freestream_in_aircraft_axes(200.0, 3.0 * units::degree, 0.0)));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -10,6 +10,9 @@
 #include "storesep/aero/store/generic_store.hpp"
 #include "support/helpers.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 TEST_CASE("The slender-body policy differentiates with AutoDiff through the store's motion, matching central differences",
@@ -61,3 +64,5 @@ TEST_CASE("The slender-body policy differentiates with AutoDiff through the stor
   CHECK(ca.Cm.derivatives()(1) == Approx(central(1, Cm)).epsilon(1e-6));
   CHECK(ca.Cl.derivatives()(1) == Approx(central(1, Cl)).margin(1e-9));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -11,6 +11,9 @@
 #include "storesep/aero/store/generic_store.hpp"
 #include "support/helpers.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using aero::slender_body_aero;
 using aero::uniform_flowfield;
@@ -171,3 +174,5 @@ TEST_CASE("The slender-body pitch, yaw and roll damping of a finned store match 
   const auto dv = aero::equivalent_damping_derivatives(generic_model(f), f, mp);
   CHECK(dv.Cmq == Approx(d.Cmq).epsilon(1e-4));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -10,6 +10,9 @@
 #include "storesep/aero/store/generic_store.hpp"
 #include "support/helpers.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -112,3 +115,5 @@ TEST_CASE("A spanwise upwash gradient rolls the finned store through its differe
     CHECK(std::abs(c.CY) < 1e-12);
   }
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -12,6 +12,9 @@
 #include "storesep/loads/run_context.hpp"
 #include "support/helpers.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using aero::slender_body_aero;
 using aero::uniform_flowfield;
@@ -171,3 +174,5 @@ TEST_CASE("The axial force is q_bar S_ref CA along -x_B and the carriage attitud
   const auto x0 = cp.carriage_state(fa);
   CHECK(compute_airflow(x0, fa).alpha == Approx(4 * pi / 180).epsilon(1e-12));
 }
+
+}  // namespace STORESEP_UNITY_ID

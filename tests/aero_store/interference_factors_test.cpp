@@ -3,6 +3,9 @@
 #include "storesep/core/error.hpp"
 #include "support/helpers.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using storesep::aero::store::slender_body_interference;
 
 TEST_CASE("K_W(B) and K_B(W) match NACA Report 1307's slender-body values at r/s = 0.25 and 0.5",
@@ -36,3 +39,5 @@ TEST_CASE("K_W(B) + K_B(W) = (1 + r/s)^2 and the factors tend to 1, 0 without a 
   CHECK_THROWS_AS(slender_body_interference(1.0), storesep::invalid_input);
   CHECK_THROWS_AS(slender_body_interference(-0.1), storesep::invalid_input);
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -17,6 +17,9 @@
 #include "storesep/simulator.hpp"
 #include "support/helpers.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -169,3 +172,5 @@ TEST_CASE("Above the configuration's critical Mach number the lattice run's resu
       below, model_t(aero::generic_store_geometry(), 0.3, wlad_carriage(), wlad_field(0.5, below.airspeed, 0.0)));
   CHECK(sim_low.run(wlad_carriage().carriage_state(below), short_run()).warnings.empty());
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -19,6 +19,9 @@
 #include "storesep/simulator.hpp"
 #include "support/helpers.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -132,3 +135,5 @@ TEST_CASE("One slender-body model in an aircraft flowfield serves two trajectori
   CHECK(bit_identical(threaded_a, serial_a));
   CHECK(bit_identical(threaded_b, serial_b));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -12,6 +12,9 @@
 #include "storesep/simulator.hpp"
 #include "support/helpers.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -104,3 +107,5 @@ TEST_CASE("The pitch oscillation of the dropped generic store has the natural fr
   INFO("measured omega " << 2 * std::numbers::pi / period << " rad/s, predicted " << wn);
   CHECK(2 * std::numbers::pi / period == Approx(wn).epsilon(0.02));
 }
+
+}  // namespace STORESEP_UNITY_ID

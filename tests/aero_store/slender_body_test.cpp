@@ -9,6 +9,9 @@
 #include "storesep/aero/slender_body_aero.hpp"
 #include "support/helpers.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using aero::slender_body_aero;
 using aero::uniform_flowfield;
@@ -251,3 +254,5 @@ TEST_CASE("Gauss-Legendre nodes integrate polynomials of degree 2n-1 exactly (qu
     }
   }
 }
+
+}  // namespace STORESEP_UNITY_ID

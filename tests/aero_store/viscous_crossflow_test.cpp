@@ -9,6 +9,9 @@
 #include "storesep/aero/slender_body_aero.hpp"
 #include "support/helpers.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using aero::slender_body_aero;
 using aero::uniform_flowfield;
@@ -88,3 +91,5 @@ TEST_CASE("The crossflow drag tables interpolate Jorgensen's figures and hold th
   CHECK(crossflow_drag_proportionality(50.0) == Approx(0.815).margin(1e-12));
   CHECK(crossflow_drag_proportionality(5.0) == Approx(0.5 * (0.609 + 0.641)).margin(1e-12));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -15,6 +15,9 @@
 #include "storesep/core/euler_angles.hpp"
 #include "storesep/simulator.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::aero;
 
@@ -216,3 +219,5 @@ TEST_CASE("Dual numbers run through captive mode: ∂CN/∂w = CNα V∞/(V∞²
   // and the table's weights, to a few roundings.
   CHECK(c.CN.derivatives()(0) == Approx(d.CN_alpha * V / (V * V + w * w)).epsilon(1e-12));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -16,6 +16,9 @@
 #include "storesep/core/euler_angles.hpp"
 #include "storesep/simulator.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::aero;
 
@@ -202,3 +205,5 @@ TEST_CASE("Dual numbers run through a history lookup: ∂C/∂t is the slope of 
   CHECK(c.CN.value() == Approx(0.15).epsilon(1e-15));
   CHECK(c.CN.derivatives()(0) == Approx(-0.1 / 0.02).epsilon(1e-13));
 }
+
+}  // namespace STORESEP_UNITY_ID

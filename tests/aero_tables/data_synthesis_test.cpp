@@ -15,6 +15,9 @@
 #include "storesep/core/euler_angles.hpp"
 #include "storesep/simulator.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::aero;
 
@@ -274,3 +277,5 @@ TEST_CASE("A synthesis forwards its sources' hooks: a damped source and a source
   CHECK(r.events[0].t == Approx(0.05).margin(1e-9));
   CHECK(sim.aero_model().cfd().open);
 }
+
+}  // namespace STORESEP_UNITY_ID

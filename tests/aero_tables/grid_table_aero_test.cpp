@@ -12,6 +12,9 @@
 #include "storesep/core/euler_angles.hpp"
 #include "storesep/simulator.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::aero;
 
@@ -209,3 +212,5 @@ TEST_CASE("A grid axis that is not a grid variable is refused with invalid_input
   CHECK(e.value() == "pitch");
   CHECK(std::string(e.what()).find("dx, dy, dz, psi, theta, phi, alpha, beta, mach") != std::string::npos);
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -12,6 +12,9 @@
 #include "support/validation_figure.hpp"
 #include "storesep/aero/tables/rectilinear_table.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::aero;
 
@@ -242,3 +245,5 @@ TEST_CASE("Bad table input is refused with invalid_input naming the field",
                                 {0.0, 1.0, 2.0, 3.0});
   CHECK(invalid_input_from([&] { (void)t2.value({0.5}); }).field() == "t2.query");
 }
+
+}  // namespace STORESEP_UNITY_ID

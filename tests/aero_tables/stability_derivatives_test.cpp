@@ -12,6 +12,9 @@
 #include "storesep/core/euler_angles.hpp"
 #include "storesep/simulator.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::aero;
 
@@ -174,3 +177,5 @@ TEST_CASE("Non-finite stability or damping derivatives are refused with invalid_
           static_stability_model<double>(sample_derivatives(), {1.0, -1.0});
         }).field() == "aero.stability.reference.length");
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -27,6 +27,9 @@
 #include "storesep/aero/rate_damping.hpp"
 #include "storesep/core/euler_angles.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -199,3 +202,5 @@ TEST_CASE("AutoDiff through the simulator matches central differences: adams_bas
           "[autodiff][adams_bashforth_moulton4]") {
   check_sensitivities<adams_bashforth_moulton4>("adams_bashforth_moulton4");
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -13,6 +13,9 @@
 #include "case_fixtures.hpp"
 #include "runner_fixtures.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 namespace {
 
 using nlohmann::json;
@@ -158,3 +161,5 @@ TEST_CASE("Bad-input table: a distance limit already exceeded at t = 0 stops the
   CHECK(summary.at("status") == "reached_distance");
   CHECK(summary.at("t_final").get<double>() == 0.0);
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -7,6 +7,9 @@
 #include "storesep/io/case_file/build.hpp"
 #include "storesep/io/case_file/detail/json.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 namespace {
 
 using namespace storesep;
@@ -258,3 +261,5 @@ TEST_CASE("Controller settings the controller rejects are reported at load time"
   c["step_controller"] = {{"model", "fuzzy_logic"}, {"dt_min", 1e-2}, {"dt_max", 1e-3}};
   CHECK(error_of(c).field() == "step_controller.dt_max");
 }
+
+}  // namespace STORESEP_UNITY_ID

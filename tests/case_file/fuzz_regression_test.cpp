@@ -13,6 +13,9 @@
 
 #include "storesep/io/case_file/build.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 namespace {
 
 const std::filesystem::path regressions =
@@ -56,3 +59,5 @@ TEST_CASE("Every fuzzer crash input kept in tests/fuzz/regressions loads or thro
     CHECK((result == "loaded" || result == "invalid_input"));
   }
 }
+
+}  // namespace STORESEP_UNITY_ID

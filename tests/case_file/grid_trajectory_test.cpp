@@ -12,6 +12,9 @@
 #include "storesep/io/case_file/registry.hpp"
 #include "storesep/io/output/run_case.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 namespace {
 using namespace storesep;
 using namespace storesep::io;
@@ -105,3 +108,5 @@ TEST_CASE("The flagship's trajectory responds to CA as the axial force's impulse
     CHECK(dx == Approx(std::abs(predicted)).epsilon(0.05));
   }
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -16,6 +16,9 @@
 #include "storesep/io/case_file/write.hpp"
 #include "storesep/io/output/run_case.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 namespace {
 
 using namespace storesep;
@@ -298,3 +301,5 @@ TEST_CASE("A starting pose inside the aircraft is refused like a carriage pose (
   CHECK(e.field() == "ejector.offset");
   CHECK_THAT(e.what(), Contains("lower wing"));
 }
+
+}  // namespace STORESEP_UNITY_ID

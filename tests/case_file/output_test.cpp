@@ -16,6 +16,9 @@
 #include "storesep/io/output/progress_line.hpp"
 #include "storesep/io/output/trajectory_csv.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 namespace {
 using namespace storesep;
 using namespace storesep::io::output;
@@ -133,3 +136,5 @@ TEST_CASE("The runner removes from an output directory exactly the PNG files the
   CHECK(written == std::set<std::string>{"trajectory.png", "velocities.png", "loads.png"});
   CHECK(removed == written);
 }
+
+}  // namespace STORESEP_UNITY_ID

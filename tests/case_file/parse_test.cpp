@@ -8,6 +8,9 @@
 #include "storesep/io/case_file/build.hpp"
 #include "storesep/io/case_file/detail/json.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 namespace {
 using namespace storesep;
 using namespace storesep::io::case_file;
@@ -137,3 +140,5 @@ TEST_CASE("Every example case in examples/cases loads", "[case_file][parse]") {
   }
   CHECK(n >= 4);
 }
+
+}  // namespace STORESEP_UNITY_ID

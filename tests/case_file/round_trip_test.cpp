@@ -9,6 +9,9 @@
 #include "storesep/io/case_file/detail/json.hpp"
 #include "storesep/io/case_file/write.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 namespace {
 using namespace storesep;
 using namespace storesep::io::case_file;
@@ -110,3 +113,5 @@ TEST_CASE("A case written to a file reads back as the same setup", "[case_file][
   case_spec again = parse_case_file(dir.path() / "resolved.json");
   CHECK(again == original);
 }
+
+}  // namespace STORESEP_UNITY_ID

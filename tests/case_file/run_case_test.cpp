@@ -12,6 +12,9 @@
 
 #include "runner_fixtures.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 namespace {
 using namespace storesep;
 using namespace storesep::io;
@@ -136,3 +139,5 @@ TEST_CASE("A run that fails writes its files marked partial, with the failure in
   REQUIRE_FALSE(traj.empty());
   CHECK_THAT(traj[0], Contains("# PARTIAL"));
 }
+
+}  // namespace STORESEP_UNITY_ID

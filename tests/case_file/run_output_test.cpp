@@ -16,6 +16,9 @@
 
 #include "runner_fixtures.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 namespace {
 using namespace storesep;
 using namespace storesep::io;
@@ -369,3 +372,5 @@ TEST_CASE("The output budget ends the run with status output_budget_exhausted, t
   CHECK(traj.back()[0] == Approx(t_final).epsilon(1e-9));
   CHECK(s["accepted_steps"].get<std::size_t>() + 1 == traj.size());  // every step recorded up to the stop
 }
+
+}  // namespace STORESEP_UNITY_ID

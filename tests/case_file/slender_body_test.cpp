@@ -22,6 +22,9 @@
 #include "storesep/io/case_file/write.hpp"
 #include "storesep/io/output/run_case.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 namespace {
 
 using namespace storesep;
@@ -365,3 +368,5 @@ TEST_CASE("The runner warns when the flight Mach number exceeds the configuratio
   CHECK_THAT(lo.err, !Contains("WARNING"));
   CHECK(lo.summary["warnings"].empty());
 }
+
+}  // namespace STORESEP_UNITY_ID

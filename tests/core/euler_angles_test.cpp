@@ -14,6 +14,9 @@
 #include "storesep/core/euler_angles.hpp"
 #include "storesep/core/so3.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -144,3 +147,5 @@ TEST_CASE("Euler angle rotations are right-handed about z, then the new y, then 
   CHECK(deg.theta == Approx(-45.0));
   CHECK(deg.phi == Approx(180.0));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -12,6 +12,9 @@
 #include "storesep/core/units.hpp"
 #include "storesep/dynamics/wrench.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::frames;
 
@@ -296,3 +299,5 @@ TEST_CASE("Global Grid Euler angles are (−psi, theta, −phi) of the Flight Ax
     CHECK((rolled * Eigen::Vector3d::UnitY()).z() > 0.0);  // right wing towards +z (down)
   }
 }
+
+}  // namespace STORESEP_UNITY_ID

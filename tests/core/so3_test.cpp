@@ -8,6 +8,9 @@
 #include "support/helpers.hpp"
 #include "storesep/core/so3.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -151,3 +154,5 @@ TEST_CASE("so3::hat is the cross-product matrix and axis_rotation is right-hande
                test::equals_up_to_sign(
                    Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::Unit(axis))), 4 * eps));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -19,6 +19,9 @@
 #include "storesep/loads/user_loads.hpp"
 #include "storesep/simulator/system.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -373,3 +376,5 @@ TEST_CASE("One derivative call evaluates ejector, aero, gravity, user loads, EOM
   sys.reset_evaluations();
   CHECK(sys.evaluations() == 0);
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -5,6 +5,9 @@
 #include "support/helpers.hpp"
 #include "storesep/dynamics/mass_properties.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 TEST_CASE("A non-finite CG position is invalid_input naming the field", "[dynamics][mass_properties][invalid_input]") {
@@ -17,3 +20,5 @@ TEST_CASE("A non-finite CG position is invalid_input naming the field", "[dynami
   }
   CHECK(test::field_of_error([&] { mass_properties<double>(50, I, Eigen::Vector3d(-1.2, 0, 0)); }).empty());
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -11,6 +11,9 @@
 #include "storesep/core/units.hpp"
 #include "storesep/dynamics/mass_properties.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -236,3 +239,5 @@ TEST_CASE("Mass properties cast to another scalar type keep their values",
   CHECK(static_cast<double>(ml.inertia_B()(1, 1)) == mp.inertia_B()(1, 1));
   CHECK(static_cast<double>(ml.cg_from_reference_B().x()) == mp.cg_from_reference_B().x());
 }
+
+}  // namespace STORESEP_UNITY_ID

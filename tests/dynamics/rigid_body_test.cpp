@@ -8,6 +8,9 @@
 #include "storesep/core/so3.hpp"
 #include "storesep/dynamics/rigid_body.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -128,3 +131,5 @@ TEST_CASE("Angular momentum in W and rotational energy", "[dynamics][rigid_body]
   CHECK(angular_momentum_W(x, mp).norm() == Approx(L_B.norm()).epsilon(1e-14));
   CHECK(rotational_energy(x, mp) == Approx(0.5 * x.w_WB_B.dot(L_B)).epsilon(1e-15));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -13,6 +13,9 @@
 
 #include <unsupported/Eigen/AutoDiff>  // after Eigen/Core
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -177,3 +180,5 @@ TEST_CASE("Piston wrenches are differentiable: d(pitching moment)/d(aft force) i
   // cut-off time): at carriage g = stroke, independent of the force.
   CHECK(std::abs(e.event_function(1, AD(0), x).value() - feet(0.33)) <= 1e-16);
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -6,6 +6,9 @@
 #include "storesep/ejectors/generic_store_ejector.hpp"
 #include "storesep/simulator.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -146,3 +149,5 @@ TEST_CASE("Force curves interpolate linearly, hold their end values and reject b
   CHECK(field_of({{0.0, 1.0}, {0.1, std::numeric_limits<double>::infinity()}}) ==
         "ejector.pistons[0].curve.points[1].force");
 }
+
+}  // namespace STORESEP_UNITY_ID

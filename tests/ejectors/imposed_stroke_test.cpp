@@ -8,6 +8,9 @@
 #include "storesep/ejectors/imposed_stroke.hpp"
 #include "storesep/simulator.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -112,3 +115,5 @@ TEST_CASE("An imposed stroke survives a checkpoint taken during the stroke (repo
   REQUIRE(r1.events.size() == 1);
   CHECK(r1.events[0].t == r0.events[0].t);
 }
+
+}  // namespace STORESEP_UNITY_ID

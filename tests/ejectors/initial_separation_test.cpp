@@ -7,6 +7,9 @@
 #include "storesep/ejectors/initial_separation.hpp"
 #include "storesep/simulator.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -62,3 +65,5 @@ TEST_CASE("Offsets and velocities are in pylon axes: a store carried nose-down i
   CHECK(x.w_WB_B == w0);
   CHECK(down_P.x() < 0.0);  // nose-down: its z axis leans back
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -12,6 +12,9 @@
 #include "storesep/ejectors/generic_store_ejector.hpp"
 #include "storesep/simulator.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -386,3 +389,5 @@ TEST_CASE("A run stopped between the two cut-offs and resumed from its checkpoin
   CHECK(second.ejector().cut_off_time(1) == whole.ejector().cut_off_time(1));
   CHECK(second.ejector().cut_off_time(0) == whole.ejector().cut_off_time(0));
 }
+
+}  // namespace STORESEP_UNITY_ID

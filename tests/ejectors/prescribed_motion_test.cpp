@@ -9,6 +9,9 @@
 #include "storesep/ejectors/prescribed_motion.hpp"
 #include "storesep/simulator.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -196,3 +199,5 @@ TEST_CASE("A run checkpointed during the prescribed motion resumes bit-identical
     CHECK(r1.events[0].t == r0.events[0].t);
   }
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -9,6 +9,9 @@
 #include "storesep/environment/aircraft_motion.hpp"
 #include "storesep/environment/flight_condition.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 TEST_CASE("A flight condition from altitude and Mach takes the 1976 standard atmosphere (report 004: M 0.7 at 3 km)",
@@ -120,3 +123,5 @@ TEST_CASE("In steady flight the pylon frame is the carriage body frame, fixed in
   const Eigen::Vector3d below = carriage.p_WB_W + carriage.q_WB * Eigen::Vector3d(0, 0, 1);
   CHECK_THAT(Eigen::Vector3d(p1.coordinates_in_F(below)), test::is_close_to<3>(Eigen::Vector3d(0, 0, 1), 1e-15));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -7,6 +7,9 @@
 #include "support/validation_figure.hpp"
 #include "storesep/environment/standard_atmosphere.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -127,3 +130,5 @@ TEST_CASE("The standard atmosphere rejects altitudes outside -5 km to 80 km and 
     }
   }
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -12,6 +12,9 @@
 
 #include "storesep/integrators/butcher_tableau.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 namespace {
 
 using namespace storesep::integrators;
@@ -130,3 +133,5 @@ TEST_CASE("Dormand–Prince 5(4): order conditions to 4 for both weight sets, e 
   // FSAL layout: the last row of A is b.
   for (int j = 0; j < T::stages; ++j) CHECK(T::a[T::stages - 1][j] == T::b[j]);
 }
+
+}  // namespace STORESEP_UNITY_ID

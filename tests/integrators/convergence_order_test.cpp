@@ -18,6 +18,9 @@
 #include "support/rigid_body_cases.hpp"
 #include "support/validation_figure.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -146,3 +149,5 @@ TEST_CASE("The reference solution of the convergence study is converged to 1e-12
                           "", "self-convergence of lie_dormand_prince54");
   CHECK(change < 1e-12);
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -6,6 +6,9 @@
 #include "storesep/integrators/sixdof_split.hpp"
 #include "storesep/integrators/adams_bashforth_moulton.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -53,3 +56,5 @@ TEMPLATE_TEST_CASE("Free fall with no loads is exact for every integrator at any
                    integrators::adams_bashforth_moulton4<double>) {
   for (double dt : {1e-4, 1e-3, 0.01, 0.1}) check_free_fall<TestType>(dt);
 }
+
+}  // namespace STORESEP_UNITY_ID

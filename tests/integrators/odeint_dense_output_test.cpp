@@ -3,6 +3,9 @@
 #include "integrators/odeint_problems.hpp"
 #include "support/validation_figure.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::integrators;
 
@@ -110,3 +113,5 @@ TEST_CASE("The dense-output adapter respects run_options::max_step by interpolat
   CHECK(r.accepted_steps >= 50);
   CHECK(test::distance(r.state, test::reference_at(T)) <= 10.0 * tol * (1.0 + 9.0));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -5,6 +5,9 @@
 #include "integrators/odeint_problems.hpp"
 #include "storesep/constraints/dof_hold.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::integrators;
 
@@ -87,3 +90,5 @@ TEST_CASE("An end-of-stroke event is located within run_options::event_tolerance
     check_stroke_event(odeint_dense_dopri5<double>(1e-9, 1e-9), odeint_step_control<double>(1e-3));
   }
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -4,6 +4,9 @@
 #include "integrators/odeint_problems.hpp"
 #include "support/validation_figure.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::integrators;
 
@@ -133,3 +136,5 @@ TEMPLATE_TEST_CASE("A run with an odeint stepper continued from a restart text i
   CHECK(continued.accepted_steps == uninterrupted.accepted_steps);
   CHECK(continued.rhs_evaluations == uninterrupted.rhs_evaluations);
 }
+
+}  // namespace STORESEP_UNITY_ID

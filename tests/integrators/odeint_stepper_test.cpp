@@ -4,6 +4,9 @@
 #include "integrators/odeint_problems.hpp"
 #include "support/validation_figure.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::integrators;
 
@@ -241,3 +244,5 @@ TEST_CASE("The odeint error estimate is reported as a state_error and shrinks li
   CHECK(e1 > 0.0);
   CHECK(std::log2(e1 / e2) == Approx(5.0).margin(0.5));
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -7,6 +7,9 @@
 
 #include "simulator/loop_support.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 
@@ -187,3 +190,5 @@ TEST_CASE("A hold with a negative or NaN release time or a non-positive release 
     }
   }
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -6,6 +6,9 @@
 
 #include "simulator/loop_support.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 
@@ -199,3 +202,5 @@ TEST_CASE("An event that another event makes possible is found in the step after
   CHECK(std::abs(r.events[1].t - (release + std::sqrt(2 * d / g0))) <= 2 * o.event_tolerance);
   CHECK(r.status == run_status::reached_distance);
 }
+
+}  // namespace STORESEP_UNITY_ID

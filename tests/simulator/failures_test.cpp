@@ -9,6 +9,9 @@
 
 #include "simulator/loop_support.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 
@@ -245,3 +248,5 @@ TEST_CASE("Bad policy parameters are invalid_input at construction", "[simulator
   using sim_t = simulator<loop_policies<>>;
   CHECK(field_of([&] { sim_t sim({.store = generic_store(), .flight = f}); }) == "flight.density");
 }
+
+}  // namespace STORESEP_UNITY_ID

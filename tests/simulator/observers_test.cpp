@@ -7,6 +7,9 @@
 
 #include "simulator/loop_support.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 
@@ -149,3 +152,5 @@ TEST_CASE("An observer may be any callable of the sample, including a plain lamb
   CHECK(calls == r.accepted_steps + 1);
   CHECK(last_t == 0.05);
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -7,6 +7,9 @@
 
 #include "simulator/loop_support.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 
@@ -169,3 +172,5 @@ TEST_CASE("The restart text holds the policies' states in the restart order: int
                                       "controller.initialise", "controller.serialize",
                                       "aero.serialize", "ejector.serialize", "user.serialize"});
 }
+
+}  // namespace STORESEP_UNITY_ID

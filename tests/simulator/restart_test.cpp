@@ -12,6 +12,9 @@
 #include "storesep/constraints/dof_hold.hpp"
 #include "storesep/stepping/error_controlled.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -380,3 +383,5 @@ TEST_CASE("Damaged or mismatched restart text is invalid_input",
     fails_with([&] { rk4().resume(rk4_text, until(0.001)); }, "run.end_time");
   }
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -8,6 +8,9 @@
 #include "storesep/ejectors/initial_separation.hpp"
 #include "storesep/core/restart_archive.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 
@@ -104,3 +107,5 @@ TEST_CASE("Restored states with a bad quaternion and impossible counts are inval
   ok.string("name", s);
   CHECK(s == "abc");
 }
+
+}  // namespace STORESEP_UNITY_ID

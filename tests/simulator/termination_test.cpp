@@ -6,6 +6,9 @@
 
 #include "simulator/loop_support.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::test;
 
@@ -233,3 +236,5 @@ TEST_CASE("run_result counts accepted and rejected steps and right-hand-side eva
     CHECK(r.rhs_evaluations == 7 * (r.accepted_steps + r.rejected_steps));
   }
 }
+
+}  // namespace STORESEP_UNITY_ID

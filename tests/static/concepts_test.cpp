@@ -32,6 +32,9 @@
 #include "storesep/stepping/error_controlled.hpp"
 #include "storesep/stepping/fixed_step.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using S = double;
 
@@ -318,3 +321,5 @@ TEST_CASE("Typed frames: rotations compose and vectors add only when the frames 
   STATIC_REQUIRE(Reportable<vector_in<flight, S>>);
   STATIC_REQUIRE_FALSE(Reportable<vector_in<inertial, S>>);
 }
+
+}  // namespace STORESEP_UNITY_ID

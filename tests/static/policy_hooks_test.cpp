@@ -21,6 +21,9 @@
 #include "storesep/simulator.hpp"
 #include "support/helpers.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using S = double;
 namespace hd = hooks::detail;
@@ -185,3 +188,5 @@ TEST_CASE("Every hook reaches the model through with_rate_damping inside any_aer
   CHECK(r.events[0].t == Approx(0.01).margin(1e-6));
   CHECK(r.warnings == std::vector<std::string>{"hooked model warning"});
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -13,6 +13,9 @@
 #include "storesep/stepping/fuzzy_logic_controller.hpp"
 #include "storesep/stepping/inverse_rate_law.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::stepping;
 using namespace storesep::stepping::fuzzy;
@@ -302,3 +305,5 @@ TEST_CASE("Every bad fuzzy-controller setting raises invalid_input naming the fi
   CHECK(bad([](S& s) { s.coefficient_rate.terms[0].name = "any"; }) ==
         "step_controller.coefficient_rate.terms[0].name");
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -23,6 +23,9 @@
 #include "storesep/stepping/fuzzy_logic_controller.hpp"
 #include "storesep/stepping/inverse_rate_law.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::stepping;
 
@@ -280,3 +283,5 @@ TEST_CASE("A fuzzy-controlled release continued from a restart file is bit-ident
   CHECK(second.step_controller().last_step() == whole.step_controller().last_step());
   CHECK(second.step_controller().lift_to_weight() == whole.step_controller().lift_to_weight());
 }
+
+}  // namespace STORESEP_UNITY_ID

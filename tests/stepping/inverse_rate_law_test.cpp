@@ -13,6 +13,9 @@
 #include "storesep/simulator.hpp"
 #include "storesep/stepping/inverse_rate_law.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 using namespace storesep::stepping;
 
@@ -235,3 +238,5 @@ TEST_CASE("Every bad K/Q setting raises invalid_input naming the field (report 0
   CHECK(bad([](S& s) { s.weights.yawing = NAN; }) == "step_controller.weights.yawing");
   CHECK(bad([](S& s) { s.weights = {0, 0, 0, 0, 0, 0}; }) == "step_controller.weights");
 }
+
+}  // namespace STORESEP_UNITY_ID

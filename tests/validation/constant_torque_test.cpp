@@ -38,6 +38,9 @@
 #include "storesep/integrators/adams_bashforth_moulton.hpp"
 #include "storesep/integrators/sixdof_split.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -225,3 +228,5 @@ TEMPLATE_TEST_CASE(
     CHECK(std::abs(observed_order - traits::order) <= 0.2);
   }
 }
+
+}  // namespace STORESEP_UNITY_ID

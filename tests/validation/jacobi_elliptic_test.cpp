@@ -28,6 +28,9 @@
 #include "storesep/integrators/adams_bashforth_moulton.hpp"
 #include "storesep/integrators/sixdof_split.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -130,3 +133,5 @@ TEMPLATE_TEST_CASE(
   CHECK(err.drift.L_magnitude <= tolerance);
   CHECK(err.drift.energy <= 2.0 * tolerance);
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -20,6 +20,9 @@
 #include "support/validation_figure.hpp"
 #include "storesep/core/euler_angles.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -121,3 +124,5 @@ TEMPLATE_TEST_CASE(
   CHECK(h.drift.L_W <= tolerance);
   CHECK(h.drift.energy <= 2.0 * tolerance);
 }
+
+}  // namespace STORESEP_UNITY_ID

@@ -17,6 +17,9 @@
 #include "storesep/integrators/sixdof_split.hpp"
 #include "storesep/stepping/angular_rate_limit.hpp"
 
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
 using namespace storesep;
 
 namespace {
@@ -149,3 +152,5 @@ TEST_CASE(
   CHECK(r.drift.L_magnitude < 1e-6);
   CHECK(r.drift.L_W < 1e-6);
 }
+
+}  // namespace STORESEP_UNITY_ID
