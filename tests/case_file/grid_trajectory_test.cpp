@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "support/coarse_settings.hpp"
 #include "support/validation_figure.hpp"
 #include "storesep/core/euler_angles.hpp"
 #include "storesep/io/case_file/registry.hpp"
@@ -27,12 +28,18 @@ struct end_state {
   std::string aero;
 };
 
+/// The flagship's 0.4 s; under the sanitizers the first 0.1 s (tests/support/coarse_settings.hpp:
+/// the grid, the lattice and the loads are the same code, over a quarter of the path).
+constexpr double end_time = test::full_or_coarse(0.4, 0.1);
+
 /// The flagship at Δt = 1 ms (10× the case's step; RK4's step error at 1 ms is far below the
 /// bounds checked here, report: BM_GenericRelease_StepConvergence) with `edit` applied.
 template <class Edit>
 end_state run_flagship(Edit edit) {
   case_file::case_spec c = case_file::parse_case_file(flagship);
   c.step_controller.dt = 1e-3;
+  REQUIRE(c.termination.end_time == 0.4);
+  if (test::coarse_under_sanitizers) c.termination.end_time = end_time;
   edit(c);
   const case_file::case_setup s = case_file::build_case(c);
   case_file::case_observers none;
@@ -44,7 +51,7 @@ end_state run_flagship(Edit edit) {
 }  // namespace
 
 TEST_CASE("The flagship trajectory through the refined flowfield grid matches direct evaluation of the lattice field",
-          "[case_file][grid][slow]") {
+          "[case_file][grid][slow][coarse_under_sanitizers]") {
   // Direct evaluation is the reference (the grid only interpolates it). The refined grid's error
   // at the store's load points is at most ~1 % of V (printed in the description); the loads
   // depend on it smoothly, so over 0.4 s the attitude must agree to 0.1 deg and the CG to 1 mm.
@@ -79,14 +86,14 @@ TEST_CASE("The flagship trajectory through the refined flowfield grid matches di
   CHECK((grid.p_m - direct.p_m).cwiseAbs().maxCoeff() < 1e-3);
 }
 
-TEST_CASE("The flagship's trajectory responds to CA as the axial force's impulse predicts", "[case_file][grid][slow]") {
+TEST_CASE("The flagship's trajectory responds to CA as the axial force's impulse predicts", "[case_file][grid][slow][coarse_under_sanitizers]") {
   // x at 0.4 s must move by ΔCA q S t² / (2 m) between two CA values (the axial force along the
   // body axis, which stays within 10 deg of the flight direction: cos ≥ 0.985; the aircraft's
   // perturbation of the local dynamic pressure is a few %): within 5 % of that.
   const case_file::case_spec base = case_file::parse_case_file(flagship);
   const double CA = base.aero.slender_body.axial_force_coefficient;
   const double q = 0.5 * base.flight.density * base.flight.airspeed * base.flight.airspeed;
-  const double S = base.store.reference_area, m = base.store.mass, t = 0.4;
+  const double S = base.store.reference_area, m = base.store.mass, t = end_time;
   std::vector<std::pair<double, end_state>> runs;
   for (double ca : {0.3, 0.5 * CA, CA, 1.5 * CA}) {
     // The uniform 0.1 m grid (path_tolerance 0.5: no refinement): the axial impulse does not
@@ -98,7 +105,7 @@ TEST_CASE("The flagship's trajectory responds to CA as the axial force's impulse
                       }));
     const end_state& e = runs.back().second;
     std::cout << "CA " << ca << ": x " << e.p_m.x() << " m, z " << e.p_m.z() << " m, theta " << e.attitude_deg.theta
-              << " deg, psi " << e.attitude_deg.psi << " deg, phi " << e.attitude_deg.phi << " deg at 0.4 s\n";
+              << " deg, psi " << e.attitude_deg.psi << " deg, phi " << e.attitude_deg.phi << " deg at " << end_time << " s\n";
   }
   for (std::size_t i = 1; i < runs.size(); ++i) {
     const double dCA = runs[i].first - runs[0].first;
