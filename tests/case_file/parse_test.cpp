@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/coarse_settings.hpp"
+
 #include "case_fixtures.hpp"
 #include "storesep/core/units.hpp"
 #include "storesep/io/case_file/build.hpp"
@@ -19,11 +21,25 @@ using Catch::Matchers::WithinRel;
 using Catch::Matchers::WithinAbs;
 
 std::filesystem::path case_dir() { return STORESEP_TEST_DATA_DIR; }
+
+/// load_case_file (parse + build). Under the sanitizers (tests/support/coarse_settings.hpp) a
+/// case's precomputed flowfield grid is built as the direct lattice field it interpolates: the
+/// grid's set-up (minutes under ASan at the flagship's 267,546 nodes) is checked by
+/// tests/aero_aircraft/flowfield_grid_test.cpp and tests/case_file/grid_trajectory_test.cpp.
+loaded_case load_for_test(const std::filesystem::path& file) {
+  if (!test::coarse_under_sanitizers) return load_case_file(file);
+  case_spec spec = parse_case_file(file);
+  case_spec built = spec;
+  if (built.aero.slender_body.flowfield.model == flowfield_kind::grid)
+    built.aero.slender_body.flowfield.model = flowfield_kind::vortex_lattice;
+  case_setup setup = build_case(built);
+  return loaded_case{file, std::move(spec), std::move(setup)};
+}
 }  // namespace
 
 TEST_CASE("The flagship case reads report 003 Table 1 and D.5 as report 001 Table 1 lists them in SI",
-          "[case_file][parse]") {
-  const loaded_case c = load_case_file(case_dir() / "generic_store_release.json");
+          "[case_file][parse][coarse_under_sanitizers]") {
+  const loaded_case c = load_for_test(case_dir() / "generic_store_release.json");
   // Report 001 Table 1 rounds to 4-5 digits: weight 8896.4 N, CG 1.41 m, Ixx 27.12, Iyy = Izz
   // 488.1 kg m^2, ejectors at 1.24 and 1.75 m, 10675.7 and 42702.9 N, stroke 0.1 m.
   CHECK_THAT(c.spec.store.mass * units::standard_gravity, WithinRel(8896.4, 1e-5));
@@ -130,12 +146,12 @@ TEST_CASE("CSV data next to the case is read with the units of its header and of
   CHECK_NOTHROW(build_case(s));
 }
 
-TEST_CASE("Every example case in examples/cases loads", "[case_file][parse]") {
+TEST_CASE("Every example case in examples/cases loads", "[case_file][parse][coarse_under_sanitizers]") {
   std::size_t n = 0;
   for (const auto& entry : std::filesystem::directory_iterator(case_dir())) {
     if (entry.path().extension() != ".json") continue;
     INFO(entry.path().string());
-    CHECK_NOTHROW(load_case_file(entry.path()));
+    CHECK_NOTHROW(load_for_test(entry.path()));
     ++n;
   }
   CHECK(n >= 4);

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/coarse_settings.hpp"
+
 #include "case_fixtures.hpp"
 #include "storesep/io/case_file/build.hpp"
 #include "storesep/io/case_file/detail/json.hpp"
@@ -23,11 +25,16 @@ void check_round_trip(const case_spec& original) {
   CHECK(again == original);
   // Writing the re-read spec gives the same text: a fixed point.
   CHECK(to_json(again).dump() == written.dump());
-  CHECK_NOTHROW(build_case(again));
+  // Under the sanitizers a precomputed grid is built as the direct lattice field it interpolates
+  // (tests/support/coarse_settings.hpp; the grid's set-up is checked by its own tests).
+  case_spec built = again;
+  if (test::coarse_under_sanitizers && built.aero.slender_body.flowfield.model == flowfield_kind::grid)
+    built.aero.slender_body.flowfield.model = flowfield_kind::vortex_lattice;
+  CHECK_NOTHROW(build_case(built));
 }
 }  // namespace
 
-TEST_CASE("Every example case survives parse, write, parse unchanged", "[case_file][round_trip]") {
+TEST_CASE("Every example case survives parse, write, parse unchanged", "[case_file][round_trip][coarse_under_sanitizers]") {
   for (const auto& entry : std::filesystem::directory_iterator(STORESEP_TEST_DATA_DIR)) {
     if (entry.path().extension() != ".json") continue;
     INFO(entry.path().string());
