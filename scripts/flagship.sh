@@ -17,7 +17,9 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh"
 build="${STORESEP_BUILD_DIR:-$here/build}"
 jobs="${STORESEP_JOBS:-$(nproc)}"
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSTORESEP_BUILD_EXAMPLES=ON
+generator=(-G Ninja)   # as scripts/test.sh: an existing build directory keeps its generator
+if [[ -f "$build/CMakeCache.txt" ]]; then generator=(); fi
+cmake -S "$here" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DSTORESEP_BUILD_EXAMPLES=ON
 cmake --build "$build" --target storesep_run storesep_compare_aero -j "$jobs"
 cd "$here"
 out="$here/out/generic_store_release"
