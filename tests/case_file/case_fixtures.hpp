@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "storesep/core/error.hpp"
+#include "storesep/io/case_file/case_spec.hpp"
+#include "support/coarse_settings.hpp"
 
 namespace storesep::test {
 
@@ -75,6 +77,16 @@ invalid_input thrown_by(F&& f) {
   }
   FAIL("expected an invalid_input exception, but nothing was thrown");
   throw std::logic_error("unreachable");
+}
+
+/// The spec a test builds: as read, except that under the sanitizers (support/coarse_settings.hpp)
+/// a precomputed flowfield grid becomes the direct lattice field it interpolates. The grid's
+/// set-up (minutes under ASan at the flagship's 267,546 nodes) is checked by
+/// tests/aero_aircraft/flowfield_grid_test.cpp and tests/case_file/grid_trajectory_test.cpp.
+inline io::case_file::case_spec coarse_for_sanitizers(io::case_file::case_spec s) {
+  if (coarse_under_sanitizers && s.aero.slender_body.flowfield.model == io::case_file::flowfield_kind::grid)
+    s.aero.slender_body.flowfield.model = io::case_file::flowfield_kind::vortex_lattice;
+  return s;
 }
 
 }  // namespace storesep::test

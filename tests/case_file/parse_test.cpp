@@ -3,8 +3,6 @@
 
 #include <catch2/catch.hpp>
 
-#include "support/coarse_settings.hpp"
-
 #include "case_fixtures.hpp"
 #include "storesep/core/units.hpp"
 #include "storesep/io/case_file/build.hpp"
@@ -22,17 +20,12 @@ using Catch::Matchers::WithinAbs;
 
 std::filesystem::path case_dir() { return STORESEP_TEST_DATA_DIR; }
 
-/// load_case_file (parse + build). Under the sanitizers (tests/support/coarse_settings.hpp) a
-/// case's precomputed flowfield grid is built as the direct lattice field it interpolates: the
-/// grid's set-up (minutes under ASan at the flagship's 267,546 nodes) is checked by
-/// tests/aero_aircraft/flowfield_grid_test.cpp and tests/case_file/grid_trajectory_test.cpp.
+/// load_case_file (parse + build), with a grid built as the direct lattice under the sanitizers
+/// (test::coarse_for_sanitizers); the spec returned is the one read.
 loaded_case load_for_test(const std::filesystem::path& file) {
   if (!test::coarse_under_sanitizers) return load_case_file(file);
   case_spec spec = parse_case_file(file);
-  case_spec built = spec;
-  if (built.aero.slender_body.flowfield.model == flowfield_kind::grid)
-    built.aero.slender_body.flowfield.model = flowfield_kind::vortex_lattice;
-  case_setup setup = build_case(built);
+  case_setup setup = build_case(test::coarse_for_sanitizers(spec));
   return loaded_case{file, std::move(spec), std::move(setup)};
 }
 }  // namespace

@@ -4,8 +4,6 @@
 
 #include <catch2/catch.hpp>
 
-#include "support/coarse_settings.hpp"
-
 #include "case_fixtures.hpp"
 #include "storesep/io/case_file/build.hpp"
 #include "storesep/io/case_file/detail/json.hpp"
@@ -25,12 +23,7 @@ void check_round_trip(const case_spec& original) {
   CHECK(again == original);
   // Writing the re-read spec gives the same text: a fixed point.
   CHECK(to_json(again).dump() == written.dump());
-  // Under the sanitizers a precomputed grid is built as the direct lattice field it interpolates
-  // (tests/support/coarse_settings.hpp; the grid's set-up is checked by its own tests).
-  case_spec built = again;
-  if (test::coarse_under_sanitizers && built.aero.slender_body.flowfield.model == flowfield_kind::grid)
-    built.aero.slender_body.flowfield.model = flowfield_kind::vortex_lattice;
-  CHECK_NOTHROW(build_case(built));
+  CHECK_NOTHROW(build_case(test::coarse_for_sanitizers(again)));  // a grid: the direct lattice under ASan
 }
 }  // namespace
 
