@@ -45,11 +45,13 @@ inline rigid_body_state<double> release_state() {
   return x;
 }
 
-/// Every load policy of a simulator except the analytic user loads is "none".
+/// Every load policy of a simulator except the analytic user loads is "none". A controller
+/// `detail::no_step_controller` stands for none (a self-controlled integrator).
 template <class Integrator, class Controller>
 struct bench_policies : default_policies<double> {
   using integrator = Integrator;
-  using step_controller = Controller;
+  using step_controller =
+      std::conditional_t<std::is_same_v<Controller, storesep::detail::no_step_controller>, void, Controller>;
   using user_loads = analytic_loads;
 };
 

@@ -17,7 +17,6 @@
 #include "bench_problem.hpp"
 #include "registration.hpp"
 #include "storesep/integrators/odeint.hpp"
-#include "storesep/stepping/odeint_step_control.hpp"
 
 namespace {
 using namespace storesep;
@@ -72,10 +71,9 @@ void storesep::bench::register_trajectory_benchmarks() {
   using stepping::error_controlled;
   using stepping::error_tolerances;
   using stepping::fixed_step;
-  using stepping::odeint_step_control;
   const fixed_step<double> fixed(step);
   const error_controlled<double> embedded(error_tolerances::uniform(1e-8, 1e-8), step);
-  const odeint_step_control<double> by_odeint(step);
+  const storesep::detail::no_step_controller by_odeint;  // self-controlled: odeint's own
 
   // every integrator at the fixed step
   add("classic_rk4", "fixed_step", classic_rk4<double>{}, fixed);
@@ -95,9 +93,9 @@ void storesep::bench::register_trajectory_benchmarks() {
   add("lie_dormand_prince54", "error_controlled", lie_dormand_prince54<double>{}, embedded);
   add("odeint_dopri5", "error_controlled", odeint_dopri5<double>{}, embedded);
   add("odeint_cash_karp54", "error_controlled", odeint_cash_karp54<double>{}, embedded);
-  add("odeint_controlled_dopri5", "odeint_step_control", odeint_controlled_dopri5<double>(1e-8, 1e-8),
+  add("odeint_controlled_dopri5", "self_controlled", odeint_controlled_dopri5<double>(1e-8, 1e-8, step),
       by_odeint);
-  add("odeint_dense_dopri5", "odeint_step_control", odeint_dense_dopri5<double>(1e-8, 1e-8),
+  add("odeint_dense_dopri5", "self_controlled", odeint_dense_dopri5<double>(1e-8, 1e-8, step),
       by_odeint);
   // the baseline
   benchmark::RegisterBenchmark("BM_Trajectory_OdeintRK4_Baseline", BM_Trajectory_OdeintRK4_Baseline)

@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
     std::cout << "  note: the case has no aircraft (or no carriage.cg_A): the lattice models are left out\n";
   }
 
-  const case_runner run = io::case_file::case_registry().find(base.integrator.name, base.step_controller.model);
+  const case_runner run = io::case_file::case_registry().find(base);
   if (!run) {
     std::cerr << "storesep_compare_aero: no compiled runner for " << base.integrator.name << "\n";
     return 3;
@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
   const io::output::output_units u(base.output.units);
   std::cout << "storesep_compare_aero: case \"" << base.name << "\" (" << case_path.string() << "), M "
             << std::setprecision(3) << build_flight(base.flight).mach() << ", CA " << sb.axial_force_coefficient
-            << ", integrator " << base.integrator.name << ", step controller " << name_of(base.step_controller.model)
+            << ", integrator " << base.integrator.name << ", step controller " << controller_name_of(base)
             << ", end time " << base.termination.end_time << " s\n";
 
   std::vector<outcome> results;

@@ -54,68 +54,71 @@ struct sweep_point {
   std::string parameter;  // its name
   double value;           // SI
   integrator_spec integrator;
-  controller_spec controller;
+  std::optional<controller_spec> controller;  // none for a self-controlled integrator
 };
+
+/// The base case's settings of controller K when it has them, else K's defaults.
+template <class K>
+K settings_from(const case_setup& base) {
+  if (base.step_controller)
+    if (const K* k = std::get_if<K>(&*base.step_controller)) return *k;
+  return K{};
+}
 
 /// The accuracy sweep of one pair (see the file comment).
 std::vector<sweep_point> sweep(const registry_entry& e, const case_setup& base) {
+  using namespace stepping;
   std::vector<sweep_point> pts;
   auto add = [&](const std::string& name, double v, auto&& set) {
-    sweep_point p{name, v, base.integrator, base.step_controller};
+    sweep_point p{name, v, base.integrator, std::nullopt};
     p.integrator.name = std::string(e.integrator);
-    p.controller.model = e.controller;
+    p.integrator.self_control.reset();
     set(p);
     pts.push_back(p);
   };
-  switch (e.controller) {
-    case controller_kind::fixed:
-      for (double dt : {4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4, 6.25e-5})
-        add("dt", dt, [&](sweep_point& p) { p.controller.dt = dt; });
-      break;
-    case controller_kind::error_controlled:
-      for (double tol : {1e-4, 1e-6, 1e-8, 1e-10})
-        add("tolerance", tol, [&](sweep_point& p) {
-          p.controller.relative = p.controller.position = p.controller.velocity = p.controller.attitude =
-              p.controller.angular_velocity = tol;
-          p.controller.initial_dt = 1e-4;
-        });
-      break;
-    case controller_kind::odeint_step_control:
-      for (double tol : {1e-4, 1e-6, 1e-8, 1e-10})
-        add("tolerance", tol, [&](sweep_point& p) {
-          p.integrator.absolute_tolerance = p.integrator.relative_tolerance = tol;
-          p.controller.initial_dt = 1e-4;
-        });
-      break;
-    case controller_kind::angular_rate_limit:
-      for (double ratio : {0.05, 0.02, 0.01, 0.005, 0.002})
-        add("ratio", ratio, [&](sweep_point& p) {
-          p.controller.ratio = ratio;
-          p.controller.dt_max = 4e-3;
-        });
-      break;
-    case controller_kind::fuzzy_logic:
-    case controller_kind::inverse_rate_law:
-      for (double dt_max : {4e-3, 1e-3, 2.5e-4, 6.25e-5})
-        add("dt_max", dt_max, [&](sweep_point& p) {
-          p.controller.dt_max = dt_max;
-          p.controller.dt_min = dt_max / 100;
-          p.controller.initial_dt = dt_max / 100;
-        });
-      break;
+  const std::string_view c = e.controller;
+  if (c.empty()) {  // a self-controlled integrator: its own tolerances
+    for (double tol : {1e-4, 1e-6, 1e-8, 1e-10})
+      add("tolerance", tol, [&](sweep_point& p) { p.integrator.self_control = self_control_settings{{tol, tol}, 1e-4}; });
+  } else if (c == "fixed") {
+    for (double dt : {4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4, 6.25e-5})
+      add("dt", dt, [&](sweep_point& p) { p.controller = fixed_step_settings{dt}; });
+  } else if (c == "error_controlled") {
+    for (double tol : {1e-4, 1e-6, 1e-8, 1e-10})
+      add("tolerance", tol, [&](sweep_point& p) {
+        auto k = settings_from<error_controlled_settings>(base);
+        k.tolerance = {tol, tol, tol, tol, tol};
+        k.initial_dt = 1e-4;
+        p.controller = k;
+      });
+  } else if (c == "angular_rate_limit") {
+    for (double ratio : {0.05, 0.02, 0.01, 0.005, 0.002})
+      add("ratio", ratio, [&](sweep_point& p) { p.controller = angular_rate_limit_settings{ratio, 4e-3}; });
+  } else {
+    auto coefficient_rate = [&](auto k, double dt_max) {
+      k.dt_max = dt_max;
+      k.dt_min = dt_max / 100;
+      k.initial_dt = dt_max / 100;
+      return controller_spec(k);
+    };
+    for (double dt_max : {4e-3, 1e-3, 2.5e-4, 6.25e-5})
+      add("dt_max", dt_max, [&](sweep_point& p) {
+        if (c == "fuzzy_logic") p.controller = coefficient_rate(settings_from<fuzzy_controller_settings>(base), dt_max);
+        if (c == "inverse_rate_law") p.controller = coefficient_rate(settings_from<inverse_rate_settings>(base), dt_max);
+      });
   }
   return pts;
 }
 
-std::string group_of(controller_kind k) {
-  switch (k) {
-    case controller_kind::fixed: return "fixed";
-    case controller_kind::error_controlled:
-    case controller_kind::odeint_step_control: return "error";
-    case controller_kind::angular_rate_limit: return "rate";
-    default: return "coefficient";
-  }
+std::string group_of(std::string_view controller) {
+  if (controller == "fixed") return "fixed";
+  if (controller.empty() || controller == "error_controlled") return "error";
+  if (controller == "angular_rate_limit") return "rate";
+  return "coefficient";
 }
+
+/// The controller's name for tables ("self" for a self-controlled integrator).
+std::string shown_name(std::string_view controller) { return controller.empty() ? "self" : std::string(controller); }
 
 struct measured {
   bool ok = false;
@@ -190,13 +193,13 @@ int main(int argc, char** argv) {
     case_setup s = lc->setup;
     s.options.event_tolerance = event_tolerance;
     s.integrator.name = "lie_dormand_prince54";
-    s.step_controller = controller_spec{};
-    s.step_controller.model = controller_kind::error_controlled;
-    s.step_controller.relative = s.step_controller.position = s.step_controller.velocity =
-        s.step_controller.attitude = s.step_controller.angular_velocity = tol;
-    s.step_controller.initial_dt = 1e-5;
+    s.integrator.self_control.reset();
+    stepping::error_controlled_settings k;
+    k.tolerance = {tol, tol, tol, tol, tol};
+    k.initial_dt = 1e-5;
+    s.step_controller = k;
     case_observers none;
-    return reg.find("lie_dormand_prince54", controller_kind::error_controlled)(s, none);
+    return reg.find("lie_dormand_prince54", "error_controlled")(s, none);
   };
   run_result<double> ref, ref_check;
   try {
@@ -232,7 +235,7 @@ int main(int argc, char** argv) {
             << "wall [ms]" << std::setw(12) << "error" << "\n";
   std::size_t failures = 0;
   for (const registry_entry& e : reg.entries()) {
-    const std::string pair = std::string(e.integrator) + " + " + std::string(name_of(e.controller));
+    const std::string pair = std::string(e.integrator) + " + " + shown_name(e.controller);
     std::ofstream& d = dat[group_of(e.controller)];
     d << "\"" << pair << "\"\n# rhs_evaluations err_combined wall_s\n";
     std::vector<std::array<double, 3>> points;  // sorted by evaluations before writing
@@ -253,11 +256,11 @@ int main(int argc, char** argv) {
       std::string status = m.status;
       for (char& ch : status)
         if (ch == ',' || ch == '\n') ch = ';';
-      csv << e.integrator << "," << name_of(e.controller) << "," << p.parameter << "," << p.value << "," << status
+      csv << e.integrator << "," << shown_name(e.controller) << "," << p.parameter << "," << p.value << "," << status
           << "," << m.result.accepted_steps << "," << m.result.rejected_steps << "," << m.result.rhs_evaluations
           << "," << m.wall << "," << err.position << "," << err.attitude << "," << err.velocity << "," << err.rate
           << "," << err.combined << "\n";
-      std::cout << std::left << std::setw(30) << e.integrator << std::setw(21) << name_of(e.controller)
+      std::cout << std::left << std::setw(30) << e.integrator << std::setw(21) << shown_name(e.controller)
                 << std::setw(12) << (p.parameter + "=" + [&] {
                      std::ostringstream os;
                      os << p.value;

@@ -63,13 +63,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (integrator.empty()) integrator = lc->spec.integrator.name;
-  const integrator_name* in = find_integrator(integrator);
-  if (!in || in->adapts_own_step) {
+  const integrator_info* in = find_integrator(integrator);
+  if (!in || in->self_controlled) {
     std::cerr << "storesep_dt_study: integrator \"" << integrator
-              << "\" is unknown or adapts its own step; use a fixed-step one (classic_rk4, lie_rk4, ...)\n";
+              << "\" is unknown or controls its own step; use a fixed-step one (classic_rk4, lie_rk4, ...)\n";
     return 2;
   }
-  const case_runner run = io::case_file::case_registry().find(integrator, controller_kind::fixed);
+  const case_runner run = io::case_file::case_registry().find(integrator, "fixed");
   const fs::path dir = out_dir ? *out_dir : fs::path("out") / ("dt_study_" + lc->spec.name);
   fs::create_directories(dir);
   const double L = lc->spec.store.reference_length, T = lc->spec.termination.end_time;
@@ -84,9 +84,8 @@ int main(int argc, char** argv) {
     std::cout << "  note: aero model \"none\": no aerodynamic loads (ejector and gravity only)\n";
   for (double dt : steps) {
     case_setup s = lc->setup;
-    s.integrator.name = integrator;
-    s.step_controller = controller_spec{};
-    s.step_controller.dt = dt;
+    s.integrator = integrator_spec{integrator, std::nullopt};
+    s.step_controller = stepping::fixed_step_settings{dt};
     recorder<double> rec(1, 0.0, static_cast<std::size_t>(T / dt) + 64);
     case_observers obs{&rec, nullptr};
     try {

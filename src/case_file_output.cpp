@@ -7,5 +7,4 @@
 #include "storesep/io/output/impl/trajectory_csv.ipp"
 #include "storesep/io/output/impl/loads_csv.ipp"
 #include "storesep/io/output/impl/run_case.ipp"
-#include "storesep/io/case_file/impl/policy_registry.ipp"
 #include "storesep/io/case_file/impl/registry.ipp"

@@ -36,7 +36,7 @@
 // io (compiled-io)
 #include "storesep/io/case_file/impl/units_spec.ipp"
 #include "storesep/io/case_file/impl/csv.ipp"
-#include "storesep/io/case_file/impl/policy_names.ipp"
+#include "storesep/io/case_file/impl/policy_catalogue.ipp"
 #include "storesep/io/case_file/impl/parse.ipp"
 #include "storesep/io/case_file/impl/parse_slender_body.ipp"
 #include "storesep/io/case_file/impl/write.ipp"
@@ -50,7 +50,6 @@
 #include "storesep/io/output/impl/trajectory_csv.ipp"
 #include "storesep/io/output/impl/loads_csv.ipp"
 #include "storesep/io/output/impl/run_case.ipp"
-#include "storesep/io/case_file/impl/policy_registry.ipp"
 #include "storesep/io/case_file/impl/registry.ipp"
 #include "storesep/io/case_file/impl/registry_native_basic.ipp"
 #include "storesep/io/case_file/impl/registry_native_adaptive.ipp"

@@ -8,7 +8,9 @@
 ///  1. the controller's proposal, clipped to the step bounds and to the end time;
 ///  2. one attempt with the integrator; NaN/Inf in the result is an `integration_error`;
 ///  3. the controller accepts or rejects it (a rejection restores the integrator and retries;
-///     a step below `min_step` is a step-size underflow);
+///     a step below `min_step` is a step-size underflow); an integrator that controls its own
+///     step (odeint controlled or dense output) gives its own verdict and next step instead,
+///     and the policy set has no controller (`using step_controller = void;`);
 ///  4. divergence limits are checked;
 ///  5. events: every event function g_i(t, x) of the policies (and the distance criterion) is
 ///     evaluated at both ends; where one goes from > 0 to ≤ 0 the step is shortened to the
@@ -58,7 +60,11 @@ class simulator {
   using scalar_type = typename Policies::scalar_type;
   using S = scalar_type;
   using integrator_type = typename Policies::integrator;
-  using step_controller_type = typename Policies::step_controller;
+  /// The integrator accepts, rejects and proposes its steps itself (integrators/concepts.hpp).
+  static constexpr bool self_controlled = SelfControlled<integrator_type>;
+  /// `Policies::step_controller`, or `detail::no_step_controller` when that is void.
+  using step_controller_type =
+      detail::held_step_controller<integrator_type, typename Policies::step_controller>;
   using aero_model_type = typename Policies::aero_model;
   using ejector_type = typename Policies::ejector;
   using constraint_type = typename Policies::constraint;
@@ -109,7 +115,10 @@ class simulator {
       system_type sys = make_system();
       const load_breakdown<S> b0 = sys.breakdown(rs_.t, rs_.x);
       const controller_start<S> start{rs_.t, rs_.x, b0, store_, flight_, aero_.reference().area};
-      rs_.h = S(controller_.initial_step(start));
+      if constexpr (self_controlled)
+        rs_.h = S(integrator_.initial_step());
+      else
+        rs_.h = S(controller_.initial_step(start));
     }
     auto obs = std::forward_as_tuple(observers...);
     // A termination criterion already met at the start (an initial offset beyond the distance
@@ -212,6 +221,7 @@ class simulator {
     std::optional<integrator_type> saved{};  ///< the integrator before the attempt
     step_outcome<S> out{};                  ///< the attempted state, its error estimate, dt taken
     step_decision<S> decision{};            ///< the controller's verdict and next proposal
+    step_decision<S> integrator_verdict{};  ///< a self-controlled integrator's own verdict
   };
 
   /// `tolerance`: on the quaternion's norm (1e-9 for a state given; a restored one may carry
@@ -306,13 +316,15 @@ class simulator {
     throw integration_error(why, value_of(rs_.t), value_of(h), state_text(rs_.x), what);
   }
 
-  /// A re-taken step of exactly h (event location): `step_exact` when the integrator adapts
+  /// A re-taken step of exactly h (event location): `step_exact` when the integrator controls
   /// its own step and has one (an odeint controlled stepper), `step` otherwise.
   step_outcome<S> retake(integrator_type& integ, system_type& sys, const S& h) {
     if constexpr (requires { integ.step_exact(sys, rs_.x, rs_.t, h); })
       return integ.step_exact(sys, rs_.x, rs_.t, h);
-    else
+    else if constexpr (!self_controlled)
       return integ.step(sys, rs_.x, rs_.t, h);
+    else
+      return step_outcome<S>{};  // unreachable: a self-controlled integrator without step_exact interpolates
   }
 
   /// The state at t + tau within the step: the prescribed motion when it replaces integration,
@@ -429,15 +441,34 @@ class simulator {
         s.prescribed = true;
       }
     }
-    if (!s.prescribed) s.out = integrator_.step(sys, rs_.x, rs_.t, s.h);
+    if (!s.prescribed) {
+      if constexpr (self_controlled) {
+        const controlled_step_outcome<S> c = integrator_.try_step(sys, rs_.x, rs_.t, s.h);
+        s.out.state = c.state;
+        s.out.dt_taken = c.dt_taken;
+        s.integrator_verdict = {c.accepted, value_of(c.next_dt) > 0.0 ? c.next_dt : c.dt_taken};
+      } else {
+        s.out = integrator_.step(sys, rs_.x, rs_.t, s.h);
+      }
+    }
     if (!is_finite(s.out.state))
       fail(integration_failure::non_finite_state, s.h,
            "the step produced NaN or Inf (state " + state_text(s.out.state) + ")");
   }
 
-  /// Step 3, the verdict: the controller's decision on the attempt; a prescribed step is
-  /// accepted as offered (the loads a controller reads are evaluated all the same).
+  /// Step 3, the verdict: the controller's decision on the attempt (a self-controlled
+  /// integrator's own); a prescribed step is accepted as offered (the loads a controller reads
+  /// are evaluated all the same).
   step_decision<S> controller_verdict(const trial_step& s, system_type& sys) {
+    if constexpr (self_controlled) {
+      (void)sys;
+      return s.prescribed ? step_decision<S>{true, s.h} : s.integrator_verdict;
+    } else {
+      return judged_by_controller(s, sys);
+    }
+  }
+
+  step_decision<S> judged_by_controller(const trial_step& s, system_type& sys) {
     load_breakdown<S> loads_after;
     if constexpr (detail::controller_needs_loads<step_controller_type>())
       loads_after = sys.breakdown(rs_.t + s.out.dt_taken, s.out.state);
@@ -448,7 +479,7 @@ class simulator {
       error_order = integrator_type::order - 1;
     const step_attempt<S> at{rs_.t, s.out.dt_taken, rs_.x, s.out.state,
                              integrator_type::has_error_estimate ? &s.out.error : nullptr,
-                             error_order, s.out.accepted_by_integrator, s.out.suggested_dt,
+                             error_order,
                              detail::controller_needs_loads<step_controller_type>() ? &loads_after : nullptr,
                              rs_.previous_rejected};
     return s.prescribed ? step_decision<S>{true, s.h} : controller_.decide(at);
@@ -472,9 +503,9 @@ class simulator {
     }
     consecutive_rejections = 0;
     s.h = s.out.dt_taken;
-    if (!integrator_type::adapts_own_step && s.lands_on_end) s.h = S(o.end_time) - rs_.t;
-    // a self-adapting integrator may take less than it was offered (dense output)
-    if (integrator_type::adapts_own_step && value_of(s.h) < s.remaining * (1.0 - 1e-12))
+    if (!self_controlled && s.lands_on_end) s.h = S(o.end_time) - rs_.t;
+    // a self-controlled integrator may take less than it was offered (dense output)
+    if (self_controlled && value_of(s.h) < s.remaining * (1.0 - 1e-12))
       s.lands_on_end = false;
     return true;
   }

@@ -155,14 +155,31 @@ TEST_CASE("An integrator and a controller that cannot go together are refused, n
   CHECK(e.field() == "step_controller.model");
   CHECK_THAT(e.what(), Contains("classic_rk4") && Contains("error_controlled") && Contains("dormand_prince54"));
 
+  // A self-controlled integrator (issue 9 item 6) takes no step controller: the case's fixed
+  // controller would silently discard odeint's step control.
   c = test::valid_case();
-  c["integrator"] = "odeint_controlled_dopri5";  // adapts its own step: only odeint_step_control
+  c["integrator"] = "odeint_controlled_dopri5";
   e = error_of(c);
   CHECK(e.field() == "step_controller.model");
-  CHECK_THAT(e.what(), Contains("odeint_step_control"));
+  CHECK_THAT(e.what(), Contains("controls its own step") && Contains("remove \"step_controller\""));
 
-  c["step_controller"] = {{"model", "odeint_step_control"}};
+  c.erase("step_controller");
   CHECK_NOTHROW(load(c));
+  c["integrator"] = {{"name", "odeint_controlled_dopri5"}, {"initial_dt", 0.0}};
+  CHECK(error_of(c).field() == "integrator.initial_dt");
+
+  // A plain integrator still needs one.
+  c = test::valid_case();
+  c.erase("step_controller");
+  CHECK(error_of(c).field() == "step_controller");
+
+  // The pseudo-controller of earlier versions is gone, with a message that says what to write.
+  c = test::valid_case();
+  c["integrator"] = "odeint_dense_dopri5";
+  c["step_controller"] = {{"model", "odeint_step_control"}};
+  e = error_of(c);
+  CHECK(e.field() == "step_controller.model");
+  CHECK_THAT(e.what(), Contains("remove \"step_controller\""));
 }
 
 TEST_CASE("A misspelt key is refused rather than ignored", "[case_file][bad_input]") {

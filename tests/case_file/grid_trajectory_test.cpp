@@ -37,14 +37,14 @@ constexpr double end_time = test::full_or_coarse(0.4, 0.1);
 template <class Edit>
 end_state run_flagship(Edit edit) {
   case_file::case_spec c = case_file::parse_case_file(flagship);
-  c.step_controller.dt = 1e-3;
+  std::get<stepping::fixed_step_settings>(c.step_controller.value()).dt = 1e-3;
   REQUIRE(c.termination.end_time == 0.4);
   if (test::coarse_under_sanitizers) c.termination.end_time = end_time;
   edit(c);
   const case_file::case_setup s = case_file::build_case(c);
   case_file::case_observers none;
   const run_result<double> r =
-      case_file::case_registry().find("classic_rk4", case_file::controller_kind::fixed)(s, none);
+      case_file::case_registry().find("classic_rk4", "fixed")(s, none);
   REQUIRE(r.status == run_status::reached_end_time);
   return {r.state.p_WB_W, to_degrees(euler_angles(r.state.q_WB)), s.aero_description};
 }

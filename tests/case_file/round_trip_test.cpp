@@ -80,8 +80,10 @@ TEST_CASE("A case using every section and option survives parse, write, parse un
                {"t", {0, 0.05, 0.1}},
                {"CN", {0.1, 0.2, 0.3}},
                {"Cm", {{{"value", 0.2}, {"unit", "1"}}, 0.1, 0}}};
-  d["integrator"] = {{"name", "odeint_dense_dopri5"}, {"tolerance", {{"absolute", 1e-9}, {"relative", 1e-8}}}};
-  d["step_controller"] = {{"model", "odeint_step_control"}, {"initial_dt", 1e-5}};
+  d["integrator"] = {{"name", "odeint_dense_dopri5"},
+                     {"tolerance", {{"absolute", 1e-9}, {"relative", 1e-8}}},
+                     {"initial_dt", 1e-5}};
+  d.erase("step_controller");  // self-controlled: no step controller
   check_round_trip(parse_case(d, dir.path(), "other"));
 
   for (const json& controller :

@@ -57,7 +57,7 @@ std::vector<std::vector<double>> whole_csv(const fs::path& p, std::size_t column
 run_result<double> run_then_bad_alloc(const case_file::case_setup& s, case_file::case_observers& obs) {
   case_file::case_observers first_part = obs;
   first_part.stop_requested = [&obs] { return obs.record->last() && obs.record->last()->t >= 0.02; };
-  (void)case_file::case_registry().find("classic_rk4", case_file::controller_kind::fixed)(s, first_part);
+  (void)case_file::case_registry().find("classic_rk4", "fixed")(s, first_part);
   throw std::bad_alloc();
 }
 }  // namespace
@@ -213,7 +213,7 @@ TEST_CASE("Running out of memory writes what finished, marked \"failed: out of m
           "[case_file][runner]") {
   test::temp_dir tmp;
   case_file::policy_registry reg;
-  reg.add({"classic_rk4", case_file::controller_kind::fixed, &run_then_bad_alloc});
+  reg.add({"classic_rk4", "fixed", &run_then_bad_alloc});
   const fs::path file = tmp.write("case.json", test::valid_case().dump(2));
   const fs::path dir = tmp.path() / "out";
   const test::run_outcome r = test::run_in_process(file, dir, reg);

@@ -12,7 +12,6 @@ struct my_integrator {
 #endif
   static constexpr int order = 4;
   static constexpr bool has_error_estimate = false;
-  static constexpr bool adapts_own_step = false;
   template <class System>
   step_outcome<double> step(System& sys, const rigid_body_state<double>& x, const double& t,
                             const double& dt) {

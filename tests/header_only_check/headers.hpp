@@ -37,7 +37,7 @@
 #include "storesep/io/case_file/case_spec.hpp"
 #include "storesep/io/case_file/csv.hpp"
 #include "storesep/io/case_file/parse.hpp"
-#include "storesep/io/case_file/policy_names.hpp"
+#include "storesep/io/case_file/policy_catalogue.hpp"
 #include "storesep/io/case_file/policy_registry.hpp"
 #include "storesep/io/case_file/units_spec.hpp"
 #include "storesep/io/case_file/write.hpp"

@@ -11,15 +11,15 @@ using namespace storesep::integrators;
 
 namespace {
 using dense = odeint_dense_dopri5<double>;
-using dense_policies = test::odeint_test_policies<dense, stepping::odeint_step_control<double>>;
+using dense_policies = test::odeint_test_policies<dense, void>;  // self-controlled: no controller
 
 /// One internal step of exactly h from the tumbling state (tolerances so loose that odeint
 /// accepts the first try), and the largest interpolation error at θ = 1/4, 1/2, 3/4.
 double interpolation_error(double h) {
-  auto sim = test::make_sim<dense_policies>(dense(1e3, 1e3), stepping::odeint_step_control<double>());
+  auto sim = test::make_sim<dense_policies>(dense(1e3, 1e3));
   auto sys = sim.make_system();
   dense d(1e3, 1e3);
-  const auto out = d.step(sys, test::tumbling_state(), 0.0, h);
+  const auto out = d.try_step(sys, test::tumbling_state(), 0.0, h);
   REQUIRE(out.dt_taken == h);
   double e = 0.0;
   for (double theta : {0.25, 0.5, 0.75})
@@ -43,7 +43,7 @@ TEST_CASE("Dense-output states match a fine reference to the interpolant's order
 
 TEST_CASE("A dense-output step treats dt as an upper bound and continues by interpolation",
           "[odeint][dense_output]") {
-  auto sim = test::make_sim<dense_policies>(dense(1e3, 1e3), stepping::odeint_step_control<double>());
+  auto sim = test::make_sim<dense_policies>(dense(1e3, 1e3));
   auto sys = sim.make_system();
   const rigid_body_state<double> x0 = test::tumbling_state();
 
@@ -52,18 +52,18 @@ TEST_CASE("A dense-output step treats dt as an upper bound and continues by inte
   // further: the state at 0.014 s is interpolated back, never more than offered.
   dense d(1e3, 1e3);
   sys.reset_evaluations();
-  const auto a = d.step(sys, x0, 0.0, 0.01);
+  const auto a = d.try_step(sys, x0, 0.0, 0.01);
   CHECK(a.dt_taken == 0.01);
-  CHECK(a.suggested_dt > 0.01);
+  CHECK(a.next_dt > 0.01);
   const std::size_t n_a = sys.evaluations();
-  const auto b = d.step(sys, a.state, 0.01, 0.004);
+  const auto b = d.try_step(sys, a.state, 0.01, 0.004);
   CHECK(b.dt_taken == Approx(0.004).epsilon(1e-14));
   CHECK(sys.evaluations() > n_a);  // a new internal step was needed
   // The rest of that internal step is offered next, and served without any evaluation.
   const std::size_t n_b = sys.evaluations();
-  const auto c = d.step(sys, b.state, 0.014, b.suggested_dt);
+  const auto c = d.try_step(sys, b.state, 0.014, b.next_dt);
   CHECK(sys.evaluations() == n_b);
-  CHECK(c.dt_taken == Approx(b.suggested_dt).epsilon(1e-12));
+  CHECK(c.dt_taken == Approx(b.next_dt).epsilon(1e-12));
   // Every state handed out has a unit quaternion, and agrees with the reference to the
   // error of these loose steps (5th-order local error at |ω| h ≤ 0.2: 1e-8 measured).
   for (const auto* o : {&a, &b, &c}) CHECK(std::abs(o->state.q_WB.norm() - 1.0) <= 1e-15);
@@ -74,17 +74,17 @@ TEST_CASE("A dense-output step treats dt as an upper bound and continues by inte
   moved.v_WB_W.x() += 1.0;
   dense fresh(1e3, 1e3);
   const double t_c = 0.014 + c.dt_taken;
-  const auto restarted = d.step(sys, moved, t_c, 0.01);
-  const auto reference = fresh.step(sys, moved, t_c, 0.01);
+  const auto restarted = d.try_step(sys, moved, t_c, 0.01);
+  const auto reference = fresh.try_step(sys, moved, t_c, 0.01);
   CHECK(to_flat(restarted.state) == to_flat(reference.state));
 }
 
 TEST_CASE("The dense-output adapter lands on the end time even when its first internal step is rejected",
           "[odeint][dense_output][simulator]") {
-  // The controller offers the whole run (0.5 s) as the first step; odeint rejects it and
+  // The integrator's first step is the whole run (0.5 s); odeint rejects it and
   // steps shorter, so the engine must not take the step for one that reached the end.
   const double T = 0.5, tol = 1e-9;
-  auto sim = test::make_sim<dense_policies>(dense(tol, tol), stepping::odeint_step_control<double>(T));
+  auto sim = test::make_sim<dense_policies>(dense(tol, tol, T));
   run_options o;
   o.end_time = T;
   const auto r = sim.run(test::tumbling_state(), o);
@@ -101,7 +101,7 @@ TEST_CASE("The dense-output adapter lands on the end time even when its first in
 TEST_CASE("The dense-output adapter respects run_options::max_step by interpolating",
           "[odeint][dense_output][simulator]") {
   const double T = 0.5, tol = 1e-9;
-  auto sim = test::make_sim<dense_policies>(dense(tol, tol), stepping::odeint_step_control<double>(1e-3));
+  auto sim = test::make_sim<dense_policies>(dense(tol, tol, 1e-3));
   run_options o;
   o.end_time = T;
   o.max_step = 0.01;

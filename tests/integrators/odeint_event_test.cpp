@@ -24,10 +24,11 @@ struct forward_push {
   }
 };
 
-template <class Integrator, class Controller>
-void check_stroke_event(Integrator integ, Controller ctrl) {
+template <class Integrator, class Controller = storesep::detail::no_step_controller>
+void check_stroke_event(Integrator integ, Controller ctrl = {}) {
   using hold = constraints::dof_hold<double>;
-  using P = test::odeint_test_policies<Integrator, Controller, forward_push, hold>;
+  using C = std::conditional_t<std::is_same_v<Controller, storesep::detail::no_step_controller>, void, Controller>;
+  using P = test::odeint_test_policies<Integrator, C, forward_push, hold>;
   simulator<P> sim({.store = test::generic_store(), .flight = test::generic_flight(),
                     .step_controller = std::move(ctrl), .integrator = std::move(integ),
                     .constraint = hold::vertical_translation_only(stroke)});
@@ -65,7 +66,6 @@ TEST_CASE("An end-of-stroke event is located within run_options::event_tolerance
   using stepping::error_controlled;
   using stepping::error_tolerances;
   using stepping::fixed_step;
-  using stepping::odeint_step_control;
   SECTION("plain stepper: runge_kutta4, fixed step") {
     check_stroke_event(odeint_rk4<double>{}, fixed_step<double>(0.01));
   }
@@ -80,14 +80,14 @@ TEST_CASE("An end-of-stroke event is located within run_options::event_tolerance
   SECTION("FSAL error stepper: Dormand-Prince 5(4), fixed step") {
     check_stroke_event(odeint_dopri5<double>{}, fixed_step<double>(0.01));
   }
-  SECTION("controlled stepper: Dormand-Prince 5(4) under odeint_step_control") {
-    check_stroke_event(odeint_controlled_dopri5<double>(1e-9, 1e-9), odeint_step_control<double>(1e-3));
+  SECTION("controlled stepper: Dormand-Prince 5(4), self-controlled") {
+    check_stroke_event(odeint_controlled_dopri5<double>(1e-9, 1e-9, 1e-3));
   }
-  SECTION("controlled stepper: Cash-Karp 5(4) under odeint_step_control") {
-    check_stroke_event(odeint_controlled_cash_karp54<double>(1e-9, 1e-9), odeint_step_control<double>(1e-3));
+  SECTION("controlled stepper: Cash-Karp 5(4), self-controlled") {
+    check_stroke_event(odeint_controlled_cash_karp54<double>(1e-9, 1e-9, 1e-3));
   }
-  SECTION("dense-output stepper: Dormand-Prince 5(4) under odeint_step_control") {
-    check_stroke_event(odeint_dense_dopri5<double>(1e-9, 1e-9), odeint_step_control<double>(1e-3));
+  SECTION("dense-output stepper: Dormand-Prince 5(4), self-controlled") {
+    check_stroke_event(odeint_dense_dopri5<double>(1e-9, 1e-9, 1e-3));
   }
 }
 

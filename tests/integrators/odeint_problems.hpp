@@ -7,7 +7,6 @@
 #include "storesep/integrators/odeint.hpp"
 #include "storesep/simulator.hpp"
 #include "storesep/stepping/error_controlled.hpp"
-#include "storesep/stepping/odeint_step_control.hpp"
 
 namespace storesep::test {
 
@@ -33,7 +32,8 @@ struct coupled_loads {
 /// Torque-free asymmetric rotation (gravity acts on the translation only).
 using torque_free_loads = loads::no_user_loads<double>;
 
-/// The policy set of these tests: a given integrator, controller, load and constraint.
+/// The policy set of these tests: a given integrator, controller (void with a self-controlled
+/// integrator), load and constraint.
 template <class Integrator, class Controller, class UserLoads = coupled_loads,
           class Constraint = constraints::free_flight<double>>
 struct odeint_test_policies : default_policies<double> {
@@ -54,7 +54,7 @@ inline rigid_body_state<double> tumbling_state() {
 
 template <class Policies>
 simulator<Policies> make_sim(typename Policies::integrator integ,
-                             typename Policies::step_controller ctrl,
+                             typename simulator<Policies>::step_controller_type ctrl = {},
                              typename Policies::user_loads user = {},
                              typename Policies::constraint constraint = {}) {
   return simulator<Policies>({.store = asymmetric_body(),
@@ -71,6 +71,17 @@ run_result<double> run_to(double end_time, Integrator integ, Controller ctrl,
                           const rigid_body_state<double>& x0 = tumbling_state()) {
   using P = odeint_test_policies<Integrator, Controller, UserLoads>;
   auto sim = make_sim<P>(std::move(integ), std::move(ctrl));
+  run_options o;
+  o.end_time = end_time;
+  return sim.run(x0, o);
+}
+
+/// The state at `end_time` with a self-controlled integrator (no step controller).
+template <class Integrator, class UserLoads = coupled_loads>
+run_result<double> run_self_controlled(double end_time, Integrator integ,
+                                       const rigid_body_state<double>& x0 = tumbling_state()) {
+  using P = odeint_test_policies<Integrator, void, UserLoads>;
+  auto sim = make_sim<P>(std::move(integ));
   run_options o;
   o.end_time = end_time;
   return sim.run(x0, o);

@@ -21,39 +21,40 @@ static_assert(Integrator<odeint_controlled_cash_karp54<double>, double>);
 static_assert(Integrator<odeint_dense_dopri5<double>, double>);
 
 static_assert(odeint_rk4<double>::order == 4 && !odeint_rk4<double>::has_error_estimate &&
-              !odeint_rk4<double>::adapts_own_step);
+              !SelfControlled<odeint_rk4<double>>);
 static_assert(ErrorEstimatingIntegrator<odeint_cash_karp54<double>, double> &&
-              odeint_cash_karp54<double>::order == 5);
+              odeint_cash_karp54<double>::order == 5 && !SelfControlled<odeint_cash_karp54<double>>);
 static_assert(ErrorEstimatingIntegrator<odeint_dopri5<double>, double> &&
               odeint_dopri5<double>::order == 5 && odeint_dopri5<double>::is_fsal);
-static_assert(odeint_controlled_dopri5<double>::adapts_own_step &&
+// Controlled and dense-output steppers are their own category (issue 9 item 6).
+static_assert(SelfControlled<odeint_controlled_dopri5<double>> &&
               !odeint_controlled_dopri5<double>::has_error_estimate &&
               odeint_controlled_dopri5<double>::order == 5);
-static_assert(odeint_dense_dopri5<double>::adapts_own_step &&
-              odeint_dense_dopri5<double>::order == 5);
+static_assert(SelfControlled<odeint_controlled_cash_karp54<double>>);
+static_assert(SelfControlled<odeint_dense_dopri5<double>> && odeint_dense_dopri5<double>::order == 5);
 
-// The mandate of simulator/policies.hpp, both ways: a self-adapting integrator goes with
-// odeint_step_control and with nothing else, and odeint_step_control with nothing else.
+// The mandates of simulator/policies.hpp: a self-controlled integrator takes no controller
+// (`void`), every other integrator one, and error control needs an error estimate. The
+// disallowed pairs stop with the mandate's sentence (tests/compile_fail/self_controlled_*,
+// void_controller_*, error_control_without_error_estimate).
 namespace {
 template <class I, class C>
-constexpr bool pairing_allowed =
-    storesep::detail::controller_requires_self_adapting<C>() ==
-    storesep::detail::integrator_adapts_own_step<I>();
-using odeint_ctl = stepping::odeint_step_control<double>;
+constexpr bool pairing_allowed = SelfControlled<I> == std::is_void_v<C> &&
+                                 (std::is_void_v<C> || !storesep::detail::controller_requires_error_estimate<C>() ||
+                                  I::has_error_estimate);
 }  // namespace
-static_assert(TimeStepController<odeint_ctl, double>);
-static_assert(pairing_allowed<odeint_controlled_dopri5<double>, odeint_ctl>);
-static_assert(pairing_allowed<odeint_dense_dopri5<double>, odeint_ctl>);
+static_assert(pairing_allowed<odeint_controlled_dopri5<double>, void>);
+static_assert(pairing_allowed<odeint_dense_dopri5<double>, void>);
 static_assert(pairing_allowed<odeint_dopri5<double>, stepping::error_controlled<double>>);
 static_assert(pairing_allowed<odeint_rk4<double>, stepping::fixed_step<double>>);
 static_assert(!pairing_allowed<odeint_controlled_dopri5<double>, stepping::fixed_step<double>>);
 static_assert(!pairing_allowed<odeint_dense_dopri5<double>, stepping::error_controlled<double>>);
-static_assert(!pairing_allowed<odeint_rk4<double>, odeint_ctl>);
-static_assert(!pairing_allowed<classic_rk4<double>, odeint_ctl>);
-// ... and the allowed pairs compose into a simulator (its mandates run when the class is
-// instantiated; the disallowed pairs stop there with the mandate's sentence).
-static_assert(sizeof(simulator<test::odeint_test_policies<odeint_controlled_dopri5<double>, odeint_ctl>>) > 0);
-static_assert(sizeof(simulator<test::odeint_test_policies<odeint_dense_dopri5<double>, odeint_ctl>>) > 0);
+static_assert(!pairing_allowed<odeint_rk4<double>, void>);
+static_assert(!pairing_allowed<classic_rk4<double>, void>);
+// ... and the allowed self-controlled pairs compose into a simulator (its mandates run when the
+// class is instantiated).
+static_assert(sizeof(simulator<test::odeint_test_policies<odeint_controlled_dopri5<double>, void>>) > 0);
+static_assert(sizeof(simulator<test::odeint_test_policies<odeint_dense_dopri5<double>, void>>) > 0);
 
 // ---------------------------------------------------------------------------------------------
 // Free fall (report 003 B.1).
@@ -66,7 +67,8 @@ struct fall_result {
 
 template <class Integrator, class Controller>
 fall_result free_fall(Integrator integ, Controller ctrl) {
-  using P = test::odeint_test_policies<Integrator, Controller, loads::no_user_loads<double>>;
+  using C = std::conditional_t<std::is_same_v<Controller, storesep::detail::no_step_controller>, void, Controller>;
+  using P = test::odeint_test_policies<Integrator, C, loads::no_user_loads<double>>;
   simulator<P> sim({.store = test::generic_store(), .flight = test::generic_flight(),
                     .step_controller = std::move(ctrl), .integrator = std::move(integ)});
   rigid_body_state<double> x0;
@@ -103,8 +105,8 @@ TEMPLATE_TEST_CASE("Free fall is exact with every fixed-step odeint adapter at a
 }
 
 TEST_CASE("Free fall is exact with odeint's controlled and dense-output steppers (report 003 B.1)",
-          "[odeint][integrators][odeint_step_control]") {
-  const stepping::odeint_step_control<double> ctl(1e-4);
+          "[odeint][integrators][self_controlled]") {
+  const storesep::detail::no_step_controller ctl;  // they control their own step (first 1e-4 s)
   SECTION("controlled Dormand-Prince") {
     check_exact(free_fall(odeint_controlled_dopri5<double>(1e-10, 1e-10), ctl));
   }

@@ -44,7 +44,6 @@ namespace {
 struct untagged_integrator {
   static constexpr int order = 4;
   static constexpr bool has_error_estimate = false;
-  static constexpr bool adapts_own_step = false;
   template <class System>
   step_outcome<S> step(System&, const rigid_body_state<S>&, const S&, const S&) { return {}; }
   void reset() {}
@@ -72,10 +71,9 @@ struct mistagged_aero : untagged_aero {
 };
 
 // ---- tagged, wrong signatures ---------------------------------------------------------------
-struct integrator_without_order {  // no `adapts_own_step`
+struct integrator_without_order {  // no `has_error_estimate`
   using policy_kind = integrator_tag;
   static constexpr int order = 4;
-  static constexpr bool has_error_estimate = false;
   template <class System>
   step_outcome<S> step(System&, const rigid_body_state<S>&, const S&, const S&) { return {}; }
   void reset() {}
@@ -84,7 +82,6 @@ struct integrator_returning_state {  // step returns the state, not a step_outco
   using policy_kind = integrator_tag;
   static constexpr int order = 4;
   static constexpr bool has_error_estimate = false;
-  static constexpr bool adapts_own_step = false;
   template <class System>
   rigid_body_state<S> step(System&, const rigid_body_state<S>&, const S&, const S&) { return {}; }
   void reset() {}
@@ -93,7 +90,6 @@ struct integrator_without_reset {
   using policy_kind = integrator_tag;
   static constexpr int order = 4;
   static constexpr bool has_error_estimate = false;
-  static constexpr bool adapts_own_step = false;
   template <class System>
   step_outcome<S> step(System&, const rigid_body_state<S>&, const S&, const S&) { return {}; }
 };
@@ -279,8 +275,7 @@ TEST_CASE("The controller/integrator pairing mandates read the optional traits",
   STATIC_REQUIRE(detail::integrator_has_error_estimate<integrators::dormand_prince54<S>>());
   STATIC_REQUIRE_FALSE(detail::integrator_has_error_estimate<integrators::classic_rk4<S>>());
   STATIC_REQUIRE_FALSE(detail::integrator_has_error_estimate<untagged_controller>());  // absent: false
-  STATIC_REQUIRE_FALSE(detail::integrator_adapts_own_step<integrators::lie_rk4<S>>());
-  STATIC_REQUIRE_FALSE(detail::controller_requires_self_adapting<stepping::fixed_step<S>>());
+  STATIC_REQUIRE_FALSE(SelfControlled<integrators::lie_rk4<S>>);  // a stepper: a controller judges it
   STATIC_REQUIRE_FALSE(detail::controller_needs_loads<stepping::fixed_step<S>>());
 }
 

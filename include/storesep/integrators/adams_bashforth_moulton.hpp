@@ -29,7 +29,6 @@ class adams_bashforth_moulton4 {
   using policy_kind = integrator_tag;
   static constexpr int order = 4;
   static constexpr bool has_error_estimate = false;
-  static constexpr bool adapts_own_step = false;
 
   void reset() { count_ = 0; }
 

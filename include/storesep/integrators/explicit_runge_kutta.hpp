@@ -32,7 +32,6 @@ class explicit_runge_kutta {
   using chart = Chart;
   static constexpr int order = Tableau::order;
   static constexpr bool has_error_estimate = Tableau::embedded;
-  static constexpr bool adapts_own_step = false;
   static constexpr int stages = Tableau::stages;
 
   void reset() {}

@@ -16,19 +16,21 @@
 ///
 /// `odeint_stepper<Stepper>` dispatches on `Stepper::stepper_category`:
 ///
-/// | odeint category                     | example                       | storesep traits | `step(sys, x, t, dt)` |
+/// | odeint category                     | example                       | storesep category, traits | one attempt |
 /// |-------------------------------------|-------------------------------|-----------------|-----------------------|
-/// | `stepper_tag`                       | `runge_kutta4`                | plain           | `do_step`, exactly dt |
-/// | `explicit_error_stepper_tag`        | `runge_kutta_cash_karp54`     | `has_error_estimate` | `do_step` with xerr, exactly dt |
-/// | `explicit_error_stepper_fsal_tag`   | `runge_kutta_dopri5`          | `has_error_estimate` | ditto, the last derivative reused (FSAL) |
-/// | `explicit_controlled_stepper_tag`, `..._fsal_tag` | `make_controlled(abs, rel, stepper)` | `adapts_own_step` | one `try_step`: accepted or not, next dt |
-/// | `dense_output_stepper_tag`          | `make_dense_output(abs, rel, dopri5)` | `adapts_own_step` | `do_step` when needed, at most dt, `interpolate(t)` |
+/// | `stepper_tag`                       | `runge_kutta4`                | stepper         | `step`: `do_step`, exactly dt |
+/// | `explicit_error_stepper_tag`        | `runge_kutta_cash_karp54`     | stepper, `has_error_estimate` | `step`: `do_step` with xerr, exactly dt |
+/// | `explicit_error_stepper_fsal_tag`   | `runge_kutta_dopri5`          | stepper, `has_error_estimate` | ditto, the last derivative reused (FSAL) |
+/// | `explicit_controlled_stepper_tag`, `..._fsal_tag` | `make_controlled(abs, rel, stepper)` | self-controlled | `try_step`: one odeint `try_step`, accepted or not, next dt |
+/// | `dense_output_stepper_tag`          | `make_dense_output(abs, rel, dopri5)` | self-controlled | `try_step`: `do_step` when needed, at most dt, `interpolate(t)` |
 ///
 /// Error steppers report the 13-vector error as a `state_error<S>` (the attitude part as a
 /// rotation vector, `flat_quaternion_chart::error_angle`) for `stepping::error_controlled`.
-/// Self-adapting steppers (controlled, dense output) go with `stepping::odeint_step_control`,
-/// which accepts what odeint accepted and proposes odeint's next step (the mandate in
-/// `simulator/policies.hpp` pairs them).
+/// Controlled and dense-output steppers are self-controlled integrators
+/// (`self_controlled_stepper_tag`, integrators/concepts.hpp): the engine accepts what odeint
+/// accepted and tries odeint's next step, and the policy set has no step controller
+/// (`using step_controller = void;`). They take `self_control_settings` (odeint's tolerances
+/// and the first step).
 ///
 /// Restarts from a different state. The engine restarts steps from states the stepper did not
 /// produce: after a rejection (it restores its copy of the integrator), at an event (the
@@ -45,7 +47,7 @@
 ///
 /// Dense output and the end time. A dense-output stepper chooses its own internal steps and may
 /// step past the time the engine asked for (the end time, `run_options::max_step`, an event).
-/// `step(sys, x, t, dt)` treats dt as an upper bound: it returns the state at
+/// `try_step(sys, x, t, dt)` treats dt as an upper bound: it returns the state at
 /// min(t + dt, t_internal) and keeps the internal step, so the next call continues from it by
 /// interpolation without new derivative evaluations, and `interpolate(τ)` (odeint's
 /// `calc_state`) gives the state anywhere in the last internal step (the engine locates events
@@ -205,7 +207,8 @@ std::string flat_text(const flat_state<Scalar>& x) {
 /// | member                      | kinds             | meaning |
 /// |-----------------------------|-------------------|---------|
 /// | `order`                     | all               | order of the propagated solution (the underlying method's for controlled / dense) |
-/// | `step(sys, x, t, dt)`       | all               | one attempt (see the file comment) |
+/// | `step(sys, x, t, dt)`       | plain, error      | one attempt of exactly dt |
+/// | `initial_step()`, `try_step(sys, x, t, dt)` | controlled, dense | the first step; one self-controlled attempt (see the file comment) |
 /// | `step_exact(sys, x, t, dt)` | controlled        | exactly dt with the underlying stepper, no error control (event location) |
 /// | `interpolate(t)`            | dense             | state at t in the last internal step [t_prev, t_now] |
 /// | `reset()`                   | all               | forget the remembered derivative / dense-output state |
@@ -236,10 +239,13 @@ class odeint_stepper {
   static constexpr int order = detail::odeint_order<Stepper>();
   static constexpr bool has_error_estimate =
       kind == detail::odeint_kind::error || kind == detail::odeint_kind::error_fsal;
-  static constexpr bool adapts_own_step = is_controlled || is_dense;
+  /// Controlled and dense-output steppers control their own step (integrators/concepts.hpp).
+  using stepper_category =
+      std::conditional_t<is_controlled || is_dense, self_controlled_stepper_tag, storesep::stepper_tag>;
+  using settings_type = self_control_settings;
 
   /// A default-constructed stepper (odeint's default tolerances, 1e-6 absolute and relative,
-  /// for controlled and dense-output steppers).
+  /// for controlled and dense-output steppers; first step 1e-4 s).
   odeint_stepper() = default;
 
   // Copyable: the engine copies the integrator before each attempt to restore it on rejection.
@@ -257,23 +263,48 @@ class odeint_stepper {
   /// |err_i| ≤ abs + rel (|x_i| + dt |ẋ_i|) for every component of the flat state (units of
   /// each component: m, m/s, 1 for the quaternion, rad/s).
   /// @throws invalid_input unless both tolerances are finite and > 0.
-  odeint_stepper(double absolute_tolerance, double relative_tolerance)
+  /// @param initial_dt  the first step tried [s]
+  /// @throws invalid_input unless both tolerances and the first step are finite and > 0.
+  odeint_stepper(double absolute_tolerance, double relative_tolerance, double initial_dt = 1e-4)
     requires(is_controlled || is_dense)
-      : stepper_(make(absolute_tolerance, relative_tolerance)) {}
+      : stepper_(make(absolute_tolerance, relative_tolerance)), initial_dt_(initial_dt) {
+    require(std::isfinite(initial_dt) && initial_dt > 0.0, "integrator.initial_dt", initial_dt,
+            "a step > 0 s");
+  }
+  /// From the case-file settings (`self_control_settings`).
+  explicit odeint_stepper(const self_control_settings& s)
+    requires(is_controlled || is_dense)
+      : odeint_stepper(s.tolerance.absolute, s.tolerance.relative, s.initial_dt) {}
 
   void reset() {
     known_ = false;
     started_ = false;
   }
 
+  /// One attempt of exactly dt (plain and error steppers).
   template <class System>
-  step_outcome<S> step(System& sys, const rigid_body_state<S>& x, const S& t, const S& dt) {
+  step_outcome<S> step(System& sys, const rigid_body_state<S>& x, const S& t, const S& dt)
+    requires(!is_controlled && !is_dense)
+  {
+    return fixed_step(stepper_, sys, x, t, dt);
+  }
+
+  /// The first step tried [s] (self-controlled).
+  S initial_step() const
+    requires(is_controlled || is_dense)
+  {
+    return S(initial_dt_);
+  }
+
+  /// One attempt of at most dt, judged by odeint (self-controlled: controlled, dense output).
+  template <class System>
+  controlled_step_outcome<S> try_step(System& sys, const rigid_body_state<S>& x, const S& t, const S& dt)
+    requires(is_controlled || is_dense)
+  {
     if constexpr (is_dense)
       return dense_step(sys, x, t, dt);
-    else if constexpr (is_controlled)
-      return controlled_step(sys, x, t, dt);
     else
-      return fixed_step(stepper_, sys, x, t, dt);
+      return controlled_step(sys, x, t, dt);
   }
 
   /// Exactly dt with the underlying error stepper, without error control: the engine uses it
@@ -361,7 +392,6 @@ class odeint_stepper {
     step_outcome<S> o;
     o.state = from_flat(out);
     o.dt_taken = dt;
-    o.suggested_dt = dt;
     return o;
   }
 
@@ -409,8 +439,8 @@ class odeint_stepper {
 
   /// One `try_step`: accepted with dt (and odeint's next step), or rejected with a smaller one.
   template <class System>
-  step_outcome<S> controlled_step(System& sys, const rigid_body_state<S>& x, const S& t,
-                                  const S& dt) {
+  controlled_step_outcome<S> controlled_step(System& sys, const rigid_body_state<S>& x, const S& t,
+                                             const S& dt) {
     const auto rhs = make_odeint_rhs<S>(sys);
     const state_type in = to_flat(x);
     const state_type dxdt = derivative_at(rhs, t, in);
@@ -421,17 +451,9 @@ class odeint_stepper {
       r = stepper_.try_step(rhs, in, dxdt, t_now, out, dxdt_out, dt_next);
     else
       r = stepper_.try_step(rhs, in, dxdt, t_now, out, dt_next);
-    if (r == odeint::fail) {
-      step_outcome<S> o;
-      o.state = x;
-      o.dt_taken = dt;
-      o.accepted_by_integrator = false;
-      o.suggested_dt = dt_next;
-      return o;
-    }
-    step_outcome<S> o = finish(t_now, dt, out, is_fsal ? &dxdt_out : nullptr);
-    o.suggested_dt = dt_next;
-    return o;
+    if (r == odeint::fail) return {x, dt, false, dt_next};
+    const step_outcome<S> o = finish(t_now, dt, out, is_fsal ? &dxdt_out : nullptr);
+    return {o.state, o.dt_taken, true, dt_next};
   }
 
   /// True when (t, x) is the last state this stepper returned (up to rounding of t by the
@@ -443,8 +465,8 @@ class odeint_stepper {
   }
 
   template <class System>
-  step_outcome<S> dense_step(System& sys, const rigid_body_state<S>& x, const S& t,
-                             const S& dt) {
+  controlled_step_outcome<S> dense_step(System& sys, const rigid_body_state<S>& x, const S& t,
+                                        const S& dt) {
     const auto rhs = make_odeint_rhs<S>(sys);
     S from = t;
     if (continues_from(t, x)) {
@@ -467,16 +489,17 @@ class odeint_stepper {
     const S t_now = stepper_.current_time();
     const S snap = S(1e-12) * (t_now - stepper_.previous_time());
     const S t_end = (from + dt >= t_now - snap) ? t_now : S(from + dt);
-    step_outcome<S> o;
+    controlled_step_outcome<S> o;
     o.state = interpolate(t_end);
     o.dt_taken = t_end - t;
-    o.suggested_dt = t_end < t_now ? S(t_now - t_end) : S(stepper_.current_time_step());
+    o.next_dt = t_end < t_now ? S(t_now - t_end) : S(stepper_.current_time_step());
     returned_t_ = t_end;
     returned_x_ = to_flat(o.state);
     return o;
   }
 
   Stepper stepper_{};
+  double initial_dt_ = 1e-4;  ///< first step of a self-controlled stepper [s]
   // The derivative at the end of the last step or at the last start point (not dense).
   bool known_ = false;
   S known_t_ = S(0);
@@ -513,8 +536,8 @@ using odeint_cash_karp54 = odeint_stepper<odeint_cash_karp54_stepper<Scalar>>;
 /// Dormand–Prince 5(4), FSAL, with its embedded error estimate; order 5.
 template <class Scalar>
 using odeint_dopri5 = odeint_stepper<odeint_dopri5_stepper<Scalar>>;
-/// odeint's own step control around Dormand–Prince 5(4); construct with (abs, rel) tolerances
-/// and use with `stepping::odeint_step_control`.
+/// odeint's own step control around Dormand–Prince 5(4), self-controlled: construct with
+/// (abs, rel[, initial_dt]) and use with `using step_controller = void;`.
 template <class Scalar>
 using odeint_controlled_dopri5 =
     odeint_stepper<typename odeint::result_of::make_controlled<odeint_dopri5_stepper<Scalar>>::type>;
@@ -522,7 +545,8 @@ using odeint_controlled_dopri5 =
 template <class Scalar>
 using odeint_controlled_cash_karp54 = odeint_stepper<
     typename odeint::result_of::make_controlled<odeint_cash_karp54_stepper<Scalar>>::type>;
-/// Controlled Dormand–Prince 5(4) with its 4th-order dense output; construct with (abs, rel).
+/// Controlled Dormand–Prince 5(4) with its 4th-order dense output, self-controlled; construct
+/// with (abs, rel[, initial_dt]).
 template <class Scalar>
 using odeint_dense_dopri5 = odeint_stepper<
     typename odeint::result_of::make_dense_output<odeint_dopri5_stepper<Scalar>>::type>;

@@ -27,7 +27,6 @@ class sixdof_split {
   using policy_kind = integrator_tag;
   static constexpr int order = 1;
   static constexpr bool has_error_estimate = false;
-  static constexpr bool adapts_own_step = false;
 
   void reset() {}
 

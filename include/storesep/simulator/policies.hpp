@@ -11,6 +11,11 @@
 ///     using step_controller = storesep::stepping::angular_rate_limit<double>;
 ///   };
 ///   using my_simulator = storesep::simulator<my_policies>;
+///
+/// An integrator that controls its own step (odeint's controlled and dense-output steppers,
+/// `integrators/concepts.hpp`) takes no step controller: `using step_controller = void;`.
+
+#include <type_traits>
 
 #include "storesep/aero/concepts.hpp"
 #include "storesep/aero/no_aero.hpp"
@@ -47,12 +52,24 @@ constexpr bool integrator_has_error_estimate() {
   else
     return false;
 }
-template <class I>
-constexpr bool integrator_adapts_own_step() {
-  if constexpr (requires { I::adapts_own_step; })
-    return I::adapts_own_step;
-  else
-    return false;
+
+/// The controller the simulator holds when the integrator controls its own step (the policy
+/// set says `using step_controller = void;`): nothing, no hooks.
+struct no_step_controller {};
+
+template <class I, class C>
+using held_step_controller = std::conditional_t<std::is_void_v<C>, no_step_controller, C>;
+
+/// One sentence per self-controlled integrator requirement.
+template <class I, class S>
+constexpr bool check_self_controlled() {
+  if constexpr (SelfControlled<I>) {
+  static_assert(ControlsItsSteps<I, S>,
+                "policies::integrator is self-controlled (`stepper_category = self_controlled_stepper_tag`) and needs `S initial_step() const`, `controlled_step_outcome<S> try_step(System&, const rigid_body_state<S>&, S t, S dt)` and `void reset()`.");
+  static_assert(LocatesWithinStep<I, S>,
+                "policies::integrator is self-controlled and needs `step_outcome<S> step_exact(System&, x, t, dt)` or `rigid_body_state<S> interpolate(S t) const`: the engine locates events with one of them.");
+  }
+  return true;
 }
 
 /// One static_assert per piece, each a sentence (STYLE section 2, "mandates").
@@ -71,18 +88,22 @@ struct policy_mandates {
   static_assert(DeclaredIntegrator<I>,
                 "policies::integrator is not declared as an integrator: add `using policy_kind = storesep::integrator_tag;`.");
   static_assert(StatesItsOrder<I>,
-                "policies::integrator must state `static constexpr int order`, `static constexpr bool has_error_estimate` and `static constexpr bool adapts_own_step`.");
-  static_assert(StepsRigidBody<I, S>,
+                "policies::integrator must state `static constexpr int order` and `static constexpr bool has_error_estimate`.");
+  static_assert(SelfControlled<I> || StepsRigidBody<I, S>,
                 "policies::integrator needs `step_outcome<S> step(System&, const rigid_body_state<S>&, S t, S dt)` and `void reset()`.");
+  static_assert(check_self_controlled<I, S>());
 
-  static_assert(DeclaredTimeStepController<C>,
+  static_assert(!SelfControlled<I> || std::is_void_v<C>,
+                "policies::integrator controls its own step (odeint controlled or dense output): it takes no step controller, so write `using step_controller = void;`.");
+  static_assert(SelfControlled<I> || !std::is_void_v<C>,
+                "policies::step_controller is void, but policies::integrator does not control its own step: choose a controller (stepping::fixed_step, error_controlled, angular_rate_limit, ...).");
+  static_assert(std::is_void_v<C> || DeclaredTimeStepController<held_step_controller<I, C>>,
                 "policies::step_controller is not declared as a time-step controller: add `using policy_kind = storesep::time_step_controller_tag;`.");
-  static_assert(ProposesAndJudgesSteps<C, S>,
+  static_assert(std::is_void_v<C> || ProposesAndJudgesSteps<held_step_controller<I, C>, S>,
                 "policies::step_controller needs `S initial_step(const controller_start<S>&)` and `step_decision<S> decide(const step_attempt<S>&)`.");
-  static_assert(!controller_requires_error_estimate<C>() || integrator_has_error_estimate<I>(),
+  static_assert(std::is_void_v<C> || !controller_requires_error_estimate<held_step_controller<I, C>>() ||
+                    integrator_has_error_estimate<I>(),
                 "policies::step_controller controls the embedded error, but policies::integrator has no error estimate: use dormand_prince54, lie_dormand_prince54 or an odeint error stepper.");
-  static_assert(controller_requires_self_adapting<C>() == integrator_adapts_own_step<I>(),
-                "an integrator that adapts its own step (odeint controlled or dense output) goes with stepping::odeint_step_control, and that controller only with such an integrator.");
 
   static_assert(DeclaredAeroModel<A>,
                 "policies::aero_model is not declared as an aero model: add `using policy_kind = storesep::aero_model_tag;`.");

@@ -8,14 +8,29 @@
 #include <cmath>
 
 #include "storesep/core/error.hpp"
+#include "storesep/core/schema.hpp"
 #include "storesep/stepping/concepts.hpp"
 
 namespace storesep::stepping {
+
+/// Its settings (schema: core/schema.hpp; a plain `ratio` in a case file is in degrees).
+struct angular_rate_limit_settings {
+  double ratio = 0.05;   ///< maximum rotation per step [rad] (report 003: 0.05)
+  double dt_max = 1e-3;  ///< step when the store hardly rotates [s]
+  bool operator==(const angular_rate_limit_settings&) const = default;
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.optional("ratio", ratio, schema::dimension::angle, schema::positive, "a rotation per step > 0");
+    a.optional("dt_max", dt_max, schema::dimension::time, schema::positive, "a step > 0 s");
+  }
+};
 
 template <class Scalar>
 class angular_rate_limit {
  public:
   using policy_kind = time_step_controller_tag;
+  using settings_type = angular_rate_limit_settings;
+  explicit angular_rate_limit(const angular_rate_limit_settings& s) : angular_rate_limit(s.ratio, s.dt_max) {}
 
   /// @param ratio   maximum rotation per step [rad] (report 003: 0.05)
   /// @param dt_max  step when the store hardly rotates [s]

@@ -33,6 +33,7 @@
 
 #include "storesep/loads/aero_coefficients.hpp"
 #include "storesep/core/error.hpp"
+#include "storesep/core/schema.hpp"
 #include "storesep/core/scalar.hpp"
 
 namespace storesep::stepping {
@@ -45,6 +46,15 @@ struct coefficient_rate_weights {
   double rolling = 1.0;   ///< Cl
   double pitching = 2.0;  ///< Cm (report 000: higher)
   double yawing = 2.0;    ///< Cn (report 000: higher)
+  bool operator==(const coefficient_rate_weights&) const = default;
+
+  /// Schema (core/schema.hpp): `"weights": {"CA": 1, "CY": 1, "CN": 1, "Cl": 1, "Cm": 2, "Cn": 2}`.
+  template <class Archive>
+  void serialize(Archive& a) {
+    for (auto [key, w] : {std::pair{"CA", &axial}, {"CY", &side}, {"CN", &normal}, {"Cl", &rolling},
+                          {"Cm", &pitching}, {"Cn", &yawing}})
+      a.optional(key, *w, schema::dimension::dimensionless, schema::non_negative, "a weight >= 0");
+  }
 
   /// In the order CA, CY, CN, Cl, Cm, Cn (as `aero_coefficients::as_vector`).
   Eigen::Matrix<double, 6, 1> as_vector() const {

@@ -2,7 +2,9 @@
 /// @file
 /// The time-step controller concept, shaped like odeint's ErrorChecker + StepAdjuster pair:
 /// the engine owns the loop, takes one attempt with the integrator, and asks the controller
-/// whether to accept it and which step to try next.
+/// whether to accept it and which step to try next. Integrators that control their own step
+/// (`self_controlled_stepper_tag`, integrators/concepts.hpp: odeint's controlled and
+/// dense-output steppers) take no controller at all (`using step_controller = void;`).
 ///
 /// | expression                  | type               | meaning |
 /// |-----------------------------|--------------------|---------|
@@ -12,7 +14,6 @@
 ///
 /// Optional traits (static constexpr bool, false when absent):
 /// - `requires_error_estimate`: needs an integrator with `has_error_estimate`;
-/// - `requires_self_adapting`: wraps an integrator that adapts its own step (odeint controlled);
 /// - `needs_loads`: the attempt carries the load breakdown at its end state (costs one
 ///   evaluation per attempt; Q(t)-based controllers use the coefficients).
 /// A trait that is not a `static constexpr bool`, or a near miss of a trait's name
@@ -50,8 +51,6 @@ struct step_attempt {
   const rigid_body_state<Scalar>& after;
   const state_error<Scalar>* error = nullptr;  ///< local error estimate, or null
   int error_order = 0;                     ///< order of the error estimate (p of O(h^(p+1)))
-  bool accepted_by_integrator = true;      ///< for self-adapting integrators
-  Scalar suggested_dt = Scalar(0);         ///< ditto
   const load_breakdown<Scalar>* loads_after = nullptr;  ///< when the controller `needs_loads`
   bool previous_rejected = false;          ///< the last attempt was rejected
 };
@@ -115,12 +114,14 @@ constexpr bool check_controller_traits() {
                 "a time-step controller has `require_error_estimate`, `requires_error_estimates` "
                 "or `needs_error_estimate`, which the engine never reads: the trait is spelt "
                 "`static constexpr bool requires_error_estimate = true;`.");
-  static_assert(!hooks::detail::names_any<C, p::names_require_self_adapting,
+  static_assert(!hooks::detail::names_any<C, p::names_requires_self_adapting,
+                                          p::names_require_self_adapting,
                                           p::names_requires_self_adaptive,
                                           p::names_requires_adaptive>(),
-                "a time-step controller has `require_self_adapting` or `requires_self_adaptive`, "
-                "which the engine never reads: the trait is spelt `static constexpr bool "
-                "requires_self_adapting = true;`.");
+                "a time-step controller has `requires_self_adapting` or a similar name: no "
+                "controller wraps a self-controlled integrator any more (odeint's controlled and "
+                "dense-output steppers control their own step and take `using step_controller = "
+                "void;`), so the engine never reads it.");
   return true;
 }
 
@@ -144,7 +145,6 @@ constexpr bool check_controller_traits() {
   }
 STORESEP_CONTROLLER_TRAIT(needs_loads)
 STORESEP_CONTROLLER_TRAIT(requires_error_estimate)
-STORESEP_CONTROLLER_TRAIT(requires_self_adapting)
 #undef STORESEP_CONTROLLER_TRAIT
 
 }  // namespace detail

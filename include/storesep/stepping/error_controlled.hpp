@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "storesep/core/error.hpp"
+#include "storesep/core/schema.hpp"
 #include "storesep/stepping/concepts.hpp"
 
 namespace storesep::stepping {
@@ -29,13 +30,62 @@ struct error_tolerances {
   static error_tolerances uniform(double absolute, double relative) {
     return {relative, absolute, absolute, absolute, absolute};
   }
+  bool operator==(const error_tolerances&) const = default;
+
+  /// Schema: {"relative", "position", "velocity", "attitude", "angular_velocity"}; a reader
+  /// also takes {"relative", "absolute"} (one absolute tolerance, SI, for every quantity).
+  template <class Archive>
+  void serialize(Archive& a) {
+    using schema::dimension;
+    a.required("relative", relative, dimension::dimensionless, schema::non_negative, "a relative tolerance >= 0");
+    if constexpr (Archive::reading) {
+      if (a.has("absolute")) {
+        double absolute = 0.0;
+        a.required("absolute", absolute, dimension::dimensionless, schema::positive,
+                   "an absolute tolerance > 0 (SI units of each quantity)");
+        position = velocity = attitude = angular_velocity = absolute;
+        return;
+      }
+    }
+    a.required("position", position, dimension::length, schema::positive, "a tolerance > 0");
+    a.required("velocity", velocity, dimension::velocity, schema::positive, "a tolerance > 0");
+    a.required("attitude", attitude, dimension::angle, schema::positive, "a tolerance > 0");
+    a.required("angular_velocity", angular_velocity, dimension::angular_velocity, schema::positive,
+               "a tolerance > 0");
+  }
+};
+
+/// Everything the controller is made of (schema: core/schema.hpp).
+struct error_controlled_settings {
+  error_tolerances tolerance{};
+  double initial_dt = 1e-4;  ///< first step tried [s]
+  double safety = 0.9, shrink_limit = 0.2, grow_limit = 5.0;
+  bool operator==(const error_controlled_settings&) const = default;
+  template <class Archive>
+  void serialize(Archive& a) {
+    using schema::dimension;
+    a.required_object("tolerance", tolerance,
+                      "an object: {\"relative\", \"absolute\"} or {\"relative\", \"position\", "
+                      "\"velocity\", \"attitude\", \"angular_velocity\"}");
+    a.optional("initial_dt", initial_dt, dimension::time, schema::positive, "a step > 0 s");
+    a.optional("safety", safety, dimension::dimensionless, [](double v) { return v > 0 && v <= 1; },
+               "0 < safety <= 1");
+    a.optional("shrink_limit", shrink_limit, dimension::dimensionless,
+               [](double v) { return v > 0 && v < 1; }, "0 < shrink_limit < 1");
+    a.optional("grow_limit", grow_limit, dimension::dimensionless,
+               [](double v) { return std::isfinite(v) && v > 1; }, "grow_limit > 1");
+  }
 };
 
 template <class Scalar>
 class error_controlled {
  public:
   using policy_kind = time_step_controller_tag;
+  using settings_type = error_controlled_settings;
   static constexpr bool requires_error_estimate = true;
+
+  explicit error_controlled(const error_controlled_settings& s)
+      : error_controlled(s.tolerance, s.initial_dt, s.safety, s.shrink_limit, s.grow_limit) {}
 
   /// @throws invalid_input for non-positive tolerances or step.
   explicit error_controlled(const error_tolerances& tol = {}, double initial_dt = 1e-4,

@@ -5,14 +5,27 @@
 #include <cmath>
 
 #include "storesep/core/error.hpp"
+#include "storesep/core/schema.hpp"
 #include "storesep/stepping/concepts.hpp"
 
 namespace storesep::stepping {
+
+/// Its settings (schema: core/schema.hpp).
+struct fixed_step_settings {
+  double dt = 1e-4;  ///< [s]
+  bool operator==(const fixed_step_settings&) const = default;
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.required("dt", dt, schema::dimension::time, schema::positive, "a step > 0 s");
+  }
+};
 
 template <class Scalar>
 class fixed_step {
  public:
   using policy_kind = time_step_controller_tag;
+  using settings_type = fixed_step_settings;
+  explicit fixed_step(const fixed_step_settings& s) : fixed_step(s.dt) {}
   /// @throws invalid_input unless dt is finite and > 0.
   explicit fixed_step(double dt = 1e-4) : dt_(dt) {
     require(std::isfinite(dt) && dt > 0.0, "step_controller.dt", dt, "a step > 0 s");

@@ -77,6 +77,7 @@
 #include <vector>
 
 #include "storesep/core/error.hpp"
+#include "storesep/core/schema.hpp"
 #include "storesep/stepping/coefficient_rate.hpp"
 #include "storesep/stepping/concepts.hpp"
 #include "storesep/stepping/fuzzy/inference.hpp"
@@ -143,6 +144,26 @@ struct fuzzy_controller_settings {
   fuzzy::linguistic_variable time_step = fuzzy_defaults::time_step();
   /// Antecedents in the order lift_to_weight, stability, coefficient_rate.
   std::vector<fuzzy::fuzzy_rule> rules = fuzzy_defaults::rules();
+  bool operator==(const fuzzy_controller_settings&) const = default;
+
+  /// Schema (core/schema.hpp): the bounds, scales and weights; the terms and rules are
+  /// report 000's (`fuzzy_defaults`) and not in a case file. A reader's default `initial_dt`
+  /// is the `dt_min` read.
+  template <class Archive>
+  void serialize(Archive& a) {
+    using schema::dimension;
+    a.optional("dt_min", dt_min, dimension::time, schema::positive, "a step > 0 s");
+    a.optional("dt_max", dt_max, dimension::time, schema::positive, "a step > 0 s");
+    if constexpr (Archive::reading) initial_dt = dt_min;
+    a.optional("initial_dt", initial_dt, dimension::time, schema::positive, "a step > 0 s");
+    a.optional("cm_alpha", cm_alpha, dimension::per_angle, schema::finite, "a finite freestream Cm_alpha");
+    a.optional("stability_scale", stability_scale, dimension::per_angle, schema::positive, "a scale > 0");
+    a.optional("lift_to_weight_scale", lift_to_weight_scale, dimension::dimensionless, schema::positive,
+               "a scale > 0");
+    a.optional("rate_low", rate_low, dimension::dimensionless, schema::positive, "a coefficient rate > 0 [1/s]");
+    a.optional("rate_high", rate_high, dimension::dimensionless, schema::positive, "a coefficient rate > 0 [1/s]");
+    a.optional_object("weights", weights, "an object with weights of CA, CY, CN, Cl, Cm, Cn");
+  }
 
   /// @throws invalid_input naming the field: a bound, a scale, a weight, a term's triangle
   ///         (`field.coefficient_rate.terms[2].shape.a`), a rule (`field.rules[4].consequent`),
@@ -196,6 +217,7 @@ template <class Scalar>
 class fuzzy_logic_controller {
  public:
   using policy_kind = time_step_controller_tag;
+  using settings_type = fuzzy_controller_settings;
   static constexpr bool needs_loads = true;  ///< attempts carry the coefficients at their end
 
   /// @throws invalid_input for invalid settings (before any run).

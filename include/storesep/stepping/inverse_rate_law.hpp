@@ -23,6 +23,7 @@
 #include <string>
 
 #include "storesep/core/error.hpp"
+#include "storesep/core/schema.hpp"
 #include "storesep/stepping/coefficient_rate.hpp"
 #include "storesep/stepping/concepts.hpp"
 
@@ -35,6 +36,19 @@ struct inverse_rate_settings {
   double dt_max = 1e-2;      ///< largest step [s] (report 000's finest converged step)
   double initial_dt = 1e-4;  ///< first step, before any Q is known [s]
   coefficient_rate_weights weights{};
+  bool operator==(const inverse_rate_settings&) const = default;
+
+  /// Schema (core/schema.hpp); a reader's default `initial_dt` is the `dt_min` read.
+  template <class Archive>
+  void serialize(Archive& a) {
+    using schema::dimension;
+    a.optional("gain", gain, dimension::dimensionless, schema::positive, "K > 0");
+    a.optional("dt_min", dt_min, dimension::time, schema::positive, "a step > 0 s");
+    a.optional("dt_max", dt_max, dimension::time, schema::positive, "a step > 0 s");
+    if constexpr (Archive::reading) initial_dt = dt_min;
+    a.optional("initial_dt", initial_dt, dimension::time, schema::positive, "a step > 0 s");
+    a.optional_object("weights", weights, "an object with weights of CA, CY, CN, Cl, Cm, Cn");
+  }
 
   /// @throws invalid_input naming the field (`field.gain`, `field.dt_min`, …).
   void validate(const std::string& field = "step_controller") const {
@@ -55,6 +69,7 @@ template <class Scalar>
 class inverse_rate_law {
  public:
   using policy_kind = time_step_controller_tag;
+  using settings_type = inverse_rate_settings;
   static constexpr bool needs_loads = true;  ///< attempts carry the coefficients at their end
 
   /// @throws invalid_input for invalid settings (before any run).

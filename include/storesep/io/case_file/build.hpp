@@ -24,13 +24,9 @@
 #include "storesep/io/case_file/case_spec.hpp"
 #include "storesep/io/case_file/parse.hpp"
 #include "storesep/io/erased_policy.hpp"
+#include "storesep/io/case_file/controller_list.hpp"
+#include "storesep/simulator/policies.hpp"
 #include "storesep/simulator/run_options.hpp"
-#include "storesep/stepping/angular_rate_limit.hpp"
-#include "storesep/stepping/error_controlled.hpp"
-#include "storesep/stepping/fixed_step.hpp"
-#include "storesep/stepping/fuzzy_logic_controller.hpp"
-#include "storesep/stepping/inverse_rate_law.hpp"
-#include "storesep/stepping/odeint_step_control.hpp"
 
 namespace storesep::io::case_file {
 
@@ -44,7 +40,7 @@ struct case_setup {
   constraints::dof_hold<double> constraint;
   run_options options;
   integrator_spec integrator;
-  controller_spec step_controller;
+  std::optional<controller_spec> step_controller;  ///< none with a self-controlled integrator
   /// Warnings about the model's validity (the critical-Mach check), for stderr and the summary.
   std::vector<std::string> warnings{};
   /// How the aero model was built (slender body: its flowfield), empty for the others.
@@ -86,58 +82,28 @@ STORESEP_DECL constraints::dof_hold<double> build_constraint(const std::optional
 /// @throws invalid_input naming "termination.…".
 STORESEP_DECL run_options build_options(const termination_spec& t);
 
-/// The integrator of type I from its spec (odeint's self-adapting ones take the tolerances).
+/// The integrator of type I from its spec (a self-controlled one from its settings).
 template <class I>
 I make_integrator(const integrator_spec& s) {
-  if constexpr (I::adapts_own_step && std::is_constructible_v<I, double, double>)
-    return I(s.absolute_tolerance, s.relative_tolerance);
+  if constexpr (SelfControlled<I>)
+    return I(s.self_control.value_or(self_control_settings{}));
   else
     return I{};
 }
 
-/// The controller of type C from its spec.
+/// The controller of type C from its settings (C = void: a self-controlled integrator's
+/// nothing). The registry files the runner under C's name, so the spec holds C's settings.
 /// @throws invalid_input naming "step_controller.…" for settings the controller rejects.
 template <class C>
-C make_controller(const controller_spec& s) {
-  using namespace stepping;
-  const coefficient_rate_weights w{s.weights[0], s.weights[1], s.weights[2],
-                                   s.weights[3], s.weights[4], s.weights[5]};
-  if constexpr (std::is_same_v<C, fixed_step<double>>) {
-    return C(s.dt);
-  } else if constexpr (std::is_same_v<C, error_controlled<double>>) {
-    const error_tolerances t{s.relative, s.position, s.velocity, s.attitude, s.angular_velocity};
-    return C(t, s.initial_dt, s.safety, s.shrink_limit, s.grow_limit);
-  } else if constexpr (std::is_same_v<C, angular_rate_limit<double>>) {
-    return C(s.ratio, s.dt_max);
-  } else if constexpr (std::is_same_v<C, fuzzy_logic_controller<double>>) {
-    fuzzy_controller_settings f;
-    f.dt_min = s.dt_min;
-    f.dt_max = s.dt_max;
-    f.initial_dt = s.initial_dt;
-    f.cm_alpha = s.cm_alpha;
-    f.stability_scale = s.stability_scale;
-    f.lift_to_weight_scale = s.lift_to_weight_scale;
-    f.rate_low = s.rate_low;
-    f.rate_high = s.rate_high;
-    f.weights = w;
-    return C(f);
-  } else if constexpr (std::is_same_v<C, inverse_rate_law<double>>) {
-    inverse_rate_settings r;
-    r.gain = s.gain;
-    r.dt_min = s.dt_min;
-    r.dt_max = s.dt_max;
-    r.initial_dt = s.initial_dt;
-    r.weights = w;
-    return C(r);
-  } else if constexpr (std::is_same_v<C, odeint_step_control<double>>) {
-    return C(s.initial_dt);
-  } else {
-    static_assert(detail::always_false<C>, "make_controller: a controller the case format does not name");
-  }
+auto make_controller(const std::optional<controller_spec>& s) {
+  if constexpr (std::is_void_v<C>)
+    return storesep::detail::no_step_controller{};
+  else
+    return C(std::get<typename C::settings_type>(s.value()));
 }
 
 /// Constructs the controller the spec names once, so that its own checks run at load time.
-STORESEP_DECL void validate_controller(const controller_spec& s);
+STORESEP_DECL void validate_controller(const std::optional<controller_spec>& s);
 
 /// The store clear of the aircraft's surfaces at its starting pose too: the initial-separation
 /// form starts it displaced from carriage (Pylon axes = the store's axes at carriage, report

@@ -2,8 +2,9 @@
 /// @file
 /// The schema of a case file (`storesep-case/1`) as plain structs, everything in SI (m, kg, s,
 /// N, rad). `parse.hpp` fills them from JSON (converting units and checking every field),
-/// `write.hpp` writes them back, `build.hpp` turns them into policies. Plain data only (no
-/// Eigen types), so that two specs compare with `==` (the round-trip test).
+/// `write.hpp` writes them back, `build.hpp` turns them into policies. Plain data (the policy
+/// settings are the policies' own structs), so that two specs compare with `==` (the
+/// round-trip test).
 ///
 /// The format itself, with units and examples, is documented in `examples/cases/README.md`.
 
@@ -14,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "storesep/integrators/concepts.hpp"
+#include "storesep/io/case_file/controller_list.hpp"
 #include "storesep/io/case_file/units_spec.hpp"
 
 namespace storesep::io::case_file {
@@ -287,47 +290,17 @@ struct aero_spec {
   bool operator==(const aero_spec&) const = default;
 };
 
+/// The integrator: a name of `integrator_list.hpp`; a self-controlled one (odeint controlled or
+/// dense output) also has its settings (odeint's tolerances and the first step).
 struct integrator_spec {
   std::string name = "classic_rk4";
-  /// odeint controlled / dense-output integrators: odeint's error checker tolerances.
-  double absolute_tolerance = 1e-6, relative_tolerance = 1e-6;
+  std::optional<self_control_settings> self_control;  ///< exactly for self-controlled integrators
   bool operator==(const integrator_spec&) const = default;
 };
 
-enum class controller_kind {
-  fixed,
-  error_controlled,
-  angular_rate_limit,
-  fuzzy_logic,
-  inverse_rate_law,
-  odeint_step_control,
-};
-
-/// Every controller's parameters (only the chosen model's are read and written); the defaults
-/// are the library's.
-struct controller_spec {
-  controller_kind model = controller_kind::fixed;
-  double dt = 1e-4;  ///< fixed [s]
-  // error_controlled
-  double relative = 1e-6;
-  double position = 1e-6, velocity = 1e-6, attitude = 1e-6, angular_velocity = 1e-6;  ///< SI
-  double safety = 0.9, shrink_limit = 0.2, grow_limit = 5.0;
-  // error_controlled, fuzzy_logic, inverse_rate_law, odeint_step_control
-  double initial_dt = 1e-4;
-  // angular_rate_limit
-  double ratio = 0.05;
-  // angular_rate_limit, fuzzy_logic, inverse_rate_law
-  double dt_max = 1e-2;
-  // fuzzy_logic, inverse_rate_law
-  double dt_min = 1e-4;
-  std::array<double, 6> weights{1, 1, 1, 1, 2, 2};  ///< Q's weights of CA..Cn
-  // fuzzy_logic
-  double cm_alpha = 0, stability_scale = 10, lift_to_weight_scale = 2, rate_low = 0.01,
-         rate_high = 100;
-  // inverse_rate_law
-  double gain = 0.01;
-  bool operator==(const controller_spec&) const = default;
-};
+// The step controller: `controller_spec` (controller_list.hpp), the settings of one controller
+// model, each with its own `serialize` listing; a case holds none when the integrator controls
+// its own step.
 
 /// Degrees of freedom held from carriage until a release time or displacement
 /// (constraints/dof_hold.hpp): report 000's rotation-only release, report 001's stroke phase.
@@ -375,7 +348,7 @@ struct case_spec {
   aero_spec aero;
   std::optional<aircraft_spec> aircraft;  ///< the parent aircraft (slender_body's flowfield)
   integrator_spec integrator;
-  controller_spec step_controller;
+  std::optional<controller_spec> step_controller;  ///< none with a self-controlled integrator
   std::optional<constraint_spec> constraint;
   termination_spec termination;
   output_spec output;

@@ -23,7 +23,7 @@
 #include "storesep/core/error.hpp"
 #include "storesep/core/units.hpp"
 #include "storesep/io/case_file/case_spec.hpp"
-#include "storesep/io/case_file/policy_names.hpp"
+#include "storesep/io/case_file/policy_catalogue.hpp"
 #include "storesep/io/case_file/units_spec.hpp"
 
 namespace storesep::io::case_file {

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// The registry that maps a case's integrator and step-controller names onto compiled runners:
-/// one function pointer per legal pair, keyed by the names of `policy_names.hpp`. The runners
+/// one function pointer per legal pair, keyed by the names of `integrator_list.hpp` and
+/// `controller_list.hpp` (a self-controlled integrator's controller name is empty). The runners
 /// are made by `run_with.hpp` (`run_case_with<I, C>`, `add_legal_pairs`); the library's own
 /// registry of every legal pair is `case_registry()` (`registry.hpp`). This header needs no
 /// simulator: a program that only runs cases through a registry includes this one.
@@ -14,7 +15,6 @@
 #include "storesep/core/config.hpp"
 #include "storesep/analysis/recorder.hpp"
 #include "storesep/io/case_file/build.hpp"
-#include "storesep/io/case_file/policy_names.hpp"
 #include "storesep/io/output/progress_line.hpp"
 #include "storesep/simulator/run_result.hpp"
 
@@ -37,9 +37,14 @@ using case_runner = run_result<double> (*)(const case_setup&, case_observers&);
 
 struct registry_entry {
   std::string_view integrator;
-  controller_kind controller;
+  std::string_view controller;  ///< empty: the integrator controls its own step
   case_runner run;
 };
+
+/// The controller name a case's runner is filed under: its model, or empty when it has none.
+inline std::string_view controller_name_of(const case_spec& c) {
+  return c.step_controller ? controller_name(*c.step_controller) : std::string_view{};
+}
 
 /// Name → compiled runner, for every legal integrator × controller pair.
 class policy_registry {
@@ -48,16 +53,15 @@ class policy_registry {
   void append(const policy_registry& other) {
     entries_.insert(entries_.end(), other.entries_.begin(), other.entries_.end());
   }
-  /// The runner for a pair, or nullptr.
-  case_runner find(std::string_view integrator, controller_kind controller) const {
+  /// The runner for a pair (controller "" for a self-controlled integrator), or nullptr.
+  case_runner find(std::string_view integrator, std::string_view controller) const {
     for (const registry_entry& e : entries_)
       if (e.integrator == integrator && e.controller == controller) return e.run;
     return nullptr;
   }
+  /// The runner for the case's pair, or nullptr.
+  case_runner find(const case_spec& c) const { return find(c.integrator.name, controller_name_of(c)); }
   const std::vector<registry_entry>& entries() const { return entries_; }
-
-  /// The legal pairs of `policy_names.hpp` that have no runner ("integrator × controller").
-  std::vector<std::string> missing() const;
 
  private:
   std::vector<registry_entry> entries_;
@@ -65,6 +69,3 @@ class policy_registry {
 
 }  // namespace storesep::io::case_file
 
-#if defined(STORESEP_HEADER_ONLY)
-#  include "storesep/io/case_file/impl/policy_registry.ipp"
-#endif

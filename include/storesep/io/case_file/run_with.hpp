@@ -1,14 +1,16 @@
 #pragma once
 /// @file
-/// Running a built case with compiled policies: `run_case_with<I, C>`, and `add_legal_pairs`,
-/// which fills a `policy_registry` (`policy_registry.hpp`) from lists of named types.
+/// Running a built case with compiled policies: `run_case_with<I, C>` (C = void for a
+/// self-controlled integrator), and `add_legal_pairs`, which fills a `policy_registry`
+/// (`policy_registry.hpp`) from the lists of `integrator_list.hpp` and `controller_list.hpp`.
 ///
 /// A case chooses its aero model and ejector at run time (held as `any_aero_model` /
 /// `any_ejector`) and its constraint is always a `dof_hold` (nothing held when the case has no
 /// constraint), so a simulator needs compiling only per integrator × controller pair.
-/// `add_legal_pairs` skips the pairs the mandates forbid and checks that the names' traits are
-/// the types'. The library's registry of every legal pair, `case_registry()` (`registry.hpp`),
-/// spreads the instantiations over three translation units (src/registry_*.cpp).
+/// `add_legal_pairs` compiles exactly the pairs the mandates allow, judged from the types' own
+/// traits. The library's registry of every legal pair, `case_registry()` (`registry.hpp`),
+/// spreads the instantiations over three translation units (src/registry_*.cpp) by slices of
+/// the integrator list.
 
 #include <chrono>
 #include <functional>
@@ -20,7 +22,8 @@
 
 #include "storesep/analysis/recorder.hpp"
 #include "storesep/io/case_file/build.hpp"
-#include "storesep/io/case_file/policy_names.hpp"
+#include "storesep/io/case_file/controller_list.hpp"
+#include "storesep/io/case_file/policy_list.hpp"
 #include "storesep/io/case_file/policy_registry.hpp"
 #include "storesep/io/output/progress_line.hpp"
 #include "storesep/simulator.hpp"
@@ -64,7 +67,7 @@ struct case_policies : default_policies<double> {
   using constraint = constraints::dof_hold<double>;
 };
 
-/// Runs the case with integrator I and controller C.
+/// Runs the case with integrator I and controller C (void: I controls its own step).
 /// @throws integration_error (numerical failure), aero::table_range_error (a table left its
 ///         range under out_of_range "error"), invalid_input (options the run rejects).
 template <class Integrator, class Controller>
@@ -83,51 +86,35 @@ run_result<double> run_case_with(const case_setup& s, case_observers& obs) {
   return sim.run(s.carriage, s.options, rec, prog);
 }
 
-/// An integrator type with its case-file name.
-template <class I>
-struct named_integrator {
-  using type_tag = I;
-  std::string_view name;
-};
-/// A controller type with its case-file model.
-template <class C>
-struct named_controller {
-  using type_tag = C;
-  controller_kind kind;
-};
-
 namespace detail {
+/// Whether integrator I and controller C (void: none) go together: the simulator's mandates
+/// (simulator/policies.hpp), from the types' own traits.
 template <class I, class C>
 constexpr bool legal_pair() {
-  return (!storesep::detail::controller_requires_error_estimate<C>() ||
-          storesep::detail::integrator_has_error_estimate<I>()) &&
-         storesep::detail::controller_requires_self_adapting<C>() ==
-             storesep::detail::integrator_adapts_own_step<I>();
+  if constexpr (std::is_void_v<C>)
+    return SelfControlled<I>;
+  else
+    return !SelfControlled<I> && (!storesep::detail::controller_requires_error_estimate<C>() ||
+                                  storesep::detail::integrator_has_error_estimate<I>());
 }
 
-template <class I, class... C>
-void add_row(policy_registry& reg, named_integrator<I> i, const std::tuple<named_controller<C>...>& cs) {
-  const integrator_name* n = find_integrator(i.name);
-  if (!n || n->has_error_estimate != storesep::detail::integrator_has_error_estimate<I>() ||
-      n->adapts_own_step != storesep::detail::integrator_adapts_own_step<I>())
-    throw std::logic_error("policy registry: integrator name '" + std::string(i.name) +
-                           "' is unknown or its traits in policy_names.hpp differ from the type's");
-  std::apply([&](auto... c) {
-    (
-        [&] {
-          using Ctrl = typename decltype(c)::type_tag;
-          if constexpr (legal_pair<I, Ctrl>()) reg.add({i.name, c.kind, &run_case_with<I, Ctrl>});
-        }(),
-        ...);
-  }, cs);
+template <class IntegratorEntry, class... ControllerEntries>
+void add_row(policy_registry& reg, IntegratorEntry, policy_list<ControllerEntries...>) {
+  using I = typename IntegratorEntry::type;
+  if constexpr (legal_pair<I, void>()) reg.add({IntegratorEntry::name, {}, &run_case_with<I, void>});
+  (
+      [&] {
+        using C = typename ControllerEntries::type;
+        if constexpr (legal_pair<I, C>()) reg.add({IntegratorEntry::name, ControllerEntries::name, &run_case_with<I, C>});
+      }(),
+      ...);
 }
 }  // namespace detail
 
 /// Adds every legal pair of the listed integrators and controllers.
-template <class... I, class... C>
-void add_legal_pairs(policy_registry& reg, const std::tuple<named_integrator<I>...>& integrators,
-                     const std::tuple<named_controller<C>...>& controllers) {
-  std::apply([&](auto... i) { (detail::add_row(reg, i, controllers), ...); }, integrators);
+template <class... IntegratorEntries, class Controllers = controller_list>
+void add_legal_pairs(policy_registry& reg, policy_list<IntegratorEntries...>, Controllers controllers = {}) {
+  (detail::add_row(reg, IntegratorEntries{}, controllers), ...);
 }
 
 }  // namespace storesep::io::case_file

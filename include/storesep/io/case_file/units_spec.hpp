@@ -35,6 +35,7 @@
 
 #include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
+#include "storesep/core/schema.hpp"
 #include "storesep/core/units.hpp"
 
 namespace storesep::io::case_file {
@@ -47,22 +48,8 @@ STORESEP_DECL const char* to_string(unit_system u);
 /// @throws invalid_input naming `field` unless `name` is "SI" or "ft-slug-lbf".
 STORESEP_DECL unit_system unit_system_from_name(std::string_view name, const std::string& field);
 
-enum class dimension {
-  length,
-  mass,
-  force,
-  moment_of_inertia,
-  area,
-  density,
-  velocity,
-  acceleration,
-  angle,
-  angular_velocity,
-  time,
-  per_angle,
-  per_angle_squared,
-  dimensionless,
-};
+/// The dimension of a quantity (core/schema.hpp).
+using dimension = storesep::schema::dimension;
 
 namespace detail {
 

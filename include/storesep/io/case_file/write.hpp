@@ -13,7 +13,7 @@
 #include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
 #include "storesep/io/case_file/case_spec.hpp"
-#include "storesep/io/case_file/policy_names.hpp"
+#include "storesep/io/case_file/policy_catalogue.hpp"
 
 namespace storesep::io::case_file {
 
@@ -22,6 +22,11 @@ STORESEP_DECL const char* flowfield_model_name(flowfield_kind k);
 STORESEP_DECL const char* aero_model_name(aero_kind k);
 
 STORESEP_DECL const char* ejector_model_name(ejector_kind k);
+
+/// One line for summaries: "fixed (dt 0.0001 s)", from the controller's settings listing.
+STORESEP_DECL std::string controller_summary(const controller_spec& s);
+/// The integrator's name, with its settings when it is self-controlled.
+STORESEP_DECL std::string integrator_summary(const integrator_spec& s);
 
 /// Writes the case as a JSON file (2-space indent).
 /// @throws std::runtime_error when the file cannot be written.

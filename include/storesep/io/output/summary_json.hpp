@@ -45,8 +45,8 @@ struct run_summary {
   std::vector<std::string> warnings;     ///< validity warnings (e.g. above the critical Mach)
   std::optional<double> critical_mach;   ///< the configuration's estimate (aircraft flowfields)
   std::string aero_description;          ///< how the aero model was built (slender body)
-  std::string integrator;
-  case_file::controller_spec step_controller{};  ///< written as in the case file
+  case_file::integrator_spec integrator{};                     ///< written as in the case file
+  std::optional<case_file::controller_spec> step_controller{};  ///< ditto; none when self-controlled
   output_units units{};
   double t_final = 0;
   std::optional<trajectory_row> final_state;

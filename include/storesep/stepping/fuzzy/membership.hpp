@@ -34,6 +34,7 @@ struct triangle {
   double a = 0.0;  ///< left foot (μ = 0)
   double b = 0.5;  ///< peak (μ = 1)
   double c = 1.0;  ///< right foot (μ = 0)
+  bool operator==(const triangle&) const = default;
 
   /// Membership μ(x) ∈ [0, 1].
   double operator()(double x) const {
@@ -60,6 +61,7 @@ struct triangle {
 struct fuzzy_term {
   std::string name;
   triangle shape{};
+  bool operator==(const fuzzy_term&) const = default;
 };
 
 /// A linguistic variable: a universe [lower, upper] and its terms.
@@ -70,6 +72,7 @@ struct linguistic_variable {
   double lower = 0.0;  ///< universe lower end
   double upper = 1.0;  ///< universe upper end
   std::vector<fuzzy_term> terms;
+  bool operator==(const linguistic_variable&) const = default;
 
   /// The value clamped to the universe (shoulders then hold beyond the ends).
   double clamp(double x) const { return std::clamp(x, lower, upper); }

@@ -27,6 +27,7 @@ inline constexpr std::string_view any_term = "any";
 struct fuzzy_rule {
   std::vector<std::string> antecedents;  ///< one term name per input, or "any"
   std::string consequent;                ///< a term of the output variable
+  bool operator==(const fuzzy_rule&) const = default;
 };
 
 /// A rule with its names resolved: antecedent term index per input (`any` = none), consequent

@@ -45,6 +45,11 @@ struct parse_context {
 /// @throws invalid_input naming `path` (or `path.unit`) for a wrong type or an unknown unit.
 STORESEP_DECL double read_quantity(const json& v, const std::string& path, dimension d, unit_system sys);
 
+namespace detail {
+/// An array of exactly three finite quantities of dimension `d`.
+STORESEP_DECL triple read_triple(const json& v, const std::string& path, dimension d, unit_system sys);
+}  // namespace detail
+
 /// Reads one JSON object: typed accessors that name the key path, and a check for unknown keys.
 class object_reader {
  public:

@@ -275,16 +275,12 @@ STORESEP_DECL run_options build_options(const termination_spec& t) {
   return o;
 }
 
-STORESEP_DECL void validate_controller(const controller_spec& s) {
-  using namespace stepping;
-  switch (s.model) {
-    case controller_kind::fixed: (void)make_controller<fixed_step<double>>(s); break;
-    case controller_kind::error_controlled: (void)make_controller<error_controlled<double>>(s); break;
-    case controller_kind::angular_rate_limit: (void)make_controller<angular_rate_limit<double>>(s); break;
-    case controller_kind::fuzzy_logic: (void)make_controller<fuzzy_logic_controller<double>>(s); break;
-    case controller_kind::inverse_rate_law: (void)make_controller<inverse_rate_law<double>>(s); break;
-    case controller_kind::odeint_step_control: (void)make_controller<odeint_step_control<double>>(s); break;
-  }
+STORESEP_DECL void validate_controller(const std::optional<controller_spec>& s) {
+  if (!s) return;
+  controller_list::for_each([&](auto entry) {
+    using C = typename decltype(entry)::type;
+    if (const auto* k = std::get_if<typename C::settings_type>(&*s)) (void)C(*k);
+  });
 }
 
 STORESEP_DECL void check_starting_clearance(const case_spec& c) {

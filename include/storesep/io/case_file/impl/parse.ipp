@@ -9,11 +9,15 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <type_traits>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "storesep/io/case_file/csv.hpp"
 #include "storesep/io/case_file/detail/json.hpp"
-#include "storesep/io/case_file/policy_names.hpp"
+#include "storesep/io/case_file/detail/schema_archives.hpp"
+#include "storesep/io/case_file/policy_catalogue.hpp"
 
 namespace storesep::io::case_file {
 
@@ -670,100 +674,57 @@ STORESEP_DECL aero_spec parse_aero(object_reader r) {
 
 STORESEP_DECL integrator_spec parse_integrator(const json& v, const parse_context& ctx) {
   std::string names;
-  for (const integrator_name& i : integrator_names) names += (names.empty() ? "" : ", ") + std::string(i.name);
+  for (const integrator_info& i : integrator_catalogue()) names += (names.empty() ? "" : ", ") + std::string(i.name);
   integrator_spec s;
-  const std::string expected = "an integrator name, one of " + names + " (or {\"name\": ..., \"tolerance\": ...})";
+  const std::string expected = "an integrator name, one of " + names +
+                               " (or {\"name\": ..., \"tolerance\": ..., \"initial_dt\": ...} for the self-controlled ones)";
   if (v.is_string()) {
     s.name = v.get<std::string>();
   } else if (v.is_object()) {
     object_reader r(v, "integrator", ctx);
     s.name = r.text("name", expected);
-    const integrator_name* known = find_integrator(s.name);
-    if (known && known->adapts_own_step && r.has("tolerance")) {
-      object_reader t = r.child("tolerance", "{\"absolute\", \"relative\"}");
-      s.absolute_tolerance = t.checked("absolute", dimension::dimensionless, detail::positive, "a tolerance > 0");
-      s.relative_tolerance = t.checked("relative", dimension::dimensionless, detail::positive, "a tolerance > 0");
-      t.finish();
+    const integrator_info* known = find_integrator(s.name);
+    if (known && known->self_controlled) {
+      s.self_control.emplace();
+      detail::read_settings(r, *s.self_control);
+    } else if (known) {
+      r.finish("(a tolerance and initial_dt are only for the self-controlled odeint_controlled_* and odeint_dense_*)");
     }
-    if (known) r.finish(known->adapts_own_step ? "" : "(a tolerance is only for odeint_controlled_* and odeint_dense_*)");
   } else {
     throw invalid_input("integrator", detail::type_name(v), expected);
   }
-  if (!find_integrator(s.name))
+  const integrator_info* known = find_integrator(s.name);
+  if (!known)
     throw invalid_input(v.is_string() ? "integrator" : "integrator.name", "\"" + s.name + "\"",
                         "one of " + names);
+  if (known->self_controlled && !s.self_control) s.self_control.emplace();
   return s;
 }
 
+namespace detail {
+/// Default-constructed settings of entry `index` of controller_list.
+template <std::size_t... I>
+controller_spec controller_settings_at(std::size_t index, std::index_sequence<I...>) {
+  controller_spec s;
+  ((index == I ? (void)s.template emplace<I>() : (void)0), ...);
+  return s;
+}
+}  // namespace detail
+
 STORESEP_DECL controller_spec parse_step_controller(object_reader r) {
   using namespace detail;
-  controller_spec s;
   std::string names;
-  for (const controller_name& c : controller_names) append_quoted(names, c.name);
+  for (const controller_info& c : controller_catalogue()) append_quoted(names, c.name);
   const json& m = r.required("model", "one of " + names);
-  const controller_name* known = m.is_string() ? find_controller(m.get<std::string>()) : nullptr;
-  if (!known) throw invalid_input(r.key_path("model"), type_name(m), "one of " + names);
-  s.model = known->kind;
-  const dimension T = dimension::time;
-  auto step = [&](std::string_view key, double def) { return r.checked(key, T, positive, "a step > 0 s", def); };
-  auto weights = [&] {
-    if (!r.has("weights")) return;
-    object_reader w = r.child("weights", "an object with weights of CA, CY, CN, Cl, Cm, Cn");
-    for (std::size_t i = 0; i < 6; ++i)
-      s.weights[i] = w.checked(coefficient_names[i], dimension::dimensionless, non_negative, "a weight >= 0", s.weights[i]);
-    w.finish();
-  };
-  switch (s.model) {
-    case controller_kind::fixed: s.dt = r.checked("dt", T, positive, "a step > 0 s"); break;
-    case controller_kind::error_controlled: {
-      object_reader t = r.child("tolerance", "an object: {\"relative\", \"absolute\"} or {\"relative\", \"position\", "
-                                             "\"velocity\", \"attitude\", \"angular_velocity\"}");
-      s.relative = t.checked("relative", dimension::dimensionless, non_negative, "a relative tolerance >= 0");
-      if (t.has("absolute")) {
-        const double a = t.checked("absolute", dimension::dimensionless, positive,
-                                   "an absolute tolerance > 0 (SI units of each quantity)");
-        s.position = s.velocity = s.attitude = s.angular_velocity = a;
-      } else {
-        s.position = t.checked("position", dimension::length, positive, "a tolerance > 0");
-        s.velocity = t.checked("velocity", dimension::velocity, positive, "a tolerance > 0");
-        s.attitude = t.checked("attitude", dimension::angle, positive, "a tolerance > 0");
-        s.angular_velocity = t.checked("angular_velocity", dimension::angular_velocity, positive, "a tolerance > 0");
-      }
-      t.finish();
-      s.initial_dt = step("initial_dt", s.initial_dt);
-      s.safety = r.checked("safety", dimension::dimensionless, [](double v) { return v > 0 && v <= 1; }, "0 < safety <= 1", s.safety);
-      s.shrink_limit = r.checked("shrink_limit", dimension::dimensionless, [](double v) { return v > 0 && v < 1; },
-                                 "0 < shrink_limit < 1", s.shrink_limit);
-      s.grow_limit = r.checked("grow_limit", dimension::dimensionless, [](double v) { return std::isfinite(v) && v > 1; },
-                               "grow_limit > 1", s.grow_limit);
-      break;
-    }
-    case controller_kind::angular_rate_limit:
-      s.ratio = r.checked("ratio", dimension::angle, positive, "a rotation per step > 0", s.ratio);
-      s.dt_max = step("dt_max", 1e-3);
-      break;
-    case controller_kind::fuzzy_logic:
-      s.dt_min = step("dt_min", s.dt_min);
-      s.dt_max = step("dt_max", s.dt_max);
-      s.initial_dt = step("initial_dt", s.dt_min);
-      s.cm_alpha = r.checked("cm_alpha", dimension::per_angle, finite, "a finite freestream Cm_alpha", 0.0);
-      s.stability_scale = r.checked("stability_scale", dimension::per_angle, positive, "a scale > 0", s.stability_scale);
-      s.lift_to_weight_scale = r.checked("lift_to_weight_scale", dimension::dimensionless, positive, "a scale > 0",
-                                         s.lift_to_weight_scale);
-      s.rate_low = r.checked("rate_low", dimension::dimensionless, positive, "a coefficient rate > 0 [1/s]", s.rate_low);
-      s.rate_high = r.checked("rate_high", dimension::dimensionless, positive, "a coefficient rate > 0 [1/s]", s.rate_high);
-      weights();
-      break;
-    case controller_kind::inverse_rate_law:
-      s.gain = r.checked("gain", dimension::dimensionless, positive, "K > 0", s.gain);
-      s.dt_min = step("dt_min", s.dt_min);
-      s.dt_max = step("dt_max", s.dt_max);
-      s.initial_dt = step("initial_dt", s.dt_min);
-      weights();
-      break;
-    case controller_kind::odeint_step_control: s.initial_dt = step("initial_dt", s.initial_dt); break;
-  }
-  r.finish("for this controller model");
+  const std::size_t index = m.is_string() ? controller_list::index_of(m.get<std::string>()) : controller_list::size;
+  if (index == controller_list::size)
+    throw invalid_input(r.key_path("model"), type_name(m), "one of " + names,
+                        m.is_string() && m.get<std::string>() == "odeint_step_control"
+                            ? "odeint's controlled and dense-output integrators control their own step: remove "
+                              "\"step_controller\" and give \"integrator\": {\"name\", \"tolerance\", \"initial_dt\"}"
+                            : "");
+  controller_spec s = controller_settings_at(index, std::make_index_sequence<controller_list::size>{});
+  std::visit([&](auto& settings) { read_settings(r, settings, "for this controller model"); }, s);
   return s;
 }
 
@@ -832,41 +793,45 @@ STORESEP_DECL std::string seconds(double v) { return si_text(v, dimension::time)
 /// end_time / dt must fit termination.max_steps. The adaptive controllers' smallest step
 /// (dt_min, or initial_dt) must not be below min_step; dt_max above max_step is allowed (max_step
 /// caps every step). event_tolerance must be shorter than the run.
-STORESEP_DECL void check_step_sizes(const controller_spec& k, const termination_spec& t) {
+STORESEP_DECL void check_step_sizes(const case_spec& c) {
+  const termination_spec& t = c.termination;
   const std::string min_step = "termination.min_step = " + seconds(t.min_step);
-  auto not_below_min = [&](double v, const char* key) {
+  auto not_below_min = [&](double v, const std::string& field) {
     if (!(v >= t.min_step))
-      throw invalid_input(std::string("step_controller.") + key, seconds(v), "a step >= " + min_step,
-                          "the simulator refuses steps below termination.min_step; lower min_step or raise " +
-                              std::string(key));
+      throw invalid_input(field, seconds(v), "a step >= " + min_step,
+                          "the simulator refuses steps below termination.min_step; lower min_step or raise " + field);
   };
-  switch (k.model) {
-    case controller_kind::fixed: {
-      not_below_min(k.dt, "dt");
-      if (k.dt > t.max_step)
-        throw invalid_input("step_controller.dt", seconds(k.dt),
-                            "a step <= termination.max_step = " + seconds(t.max_step),
-                            "the fixed controller takes exactly dt; remove termination.max_step or lower dt");
-      const double steps = std::ceil(t.end_time / k.dt * (1.0 - 1e-6));
-      if (steps > static_cast<double>(t.max_steps))
-        throw invalid_input("termination.max_steps", std::to_string(t.max_steps),
-                            "at least end_time / dt = " + seconds(t.end_time) + " / " + seconds(k.dt) + " = " +
-                                storesep::detail::to_text(steps) + " steps (step_controller.dt is fixed)",
-                            "raise termination.max_steps, raise step_controller.dt or shorten termination.end_time");
-      break;
-    }
-    case controller_kind::fuzzy_logic:
-    case controller_kind::inverse_rate_law:
-      not_below_min(k.dt_min, "dt_min");
-      if (!(k.dt_min < k.dt_max))
-        throw invalid_input("step_controller.dt_max", seconds(k.dt_max), "a step > step_controller.dt_min = " + seconds(k.dt_min));
-      if (!(k.initial_dt >= k.dt_min && k.initial_dt <= k.dt_max))
-        throw invalid_input("step_controller.initial_dt", seconds(k.initial_dt),
-                            "a step in [dt_min, dt_max] = [" + seconds(k.dt_min) + ", " + seconds(k.dt_max) + "]");
-      break;
-    case controller_kind::angular_rate_limit: not_below_min(k.dt_max, "dt_max"); break;
-    case controller_kind::error_controlled:
-    case controller_kind::odeint_step_control: not_below_min(k.initial_dt, "initial_dt"); break;
+  if (c.integrator.self_control) not_below_min(c.integrator.self_control->initial_dt, "integrator.initial_dt");
+  if (c.step_controller) {
+    std::visit([&](const auto& k) {
+      using K = std::decay_t<decltype(k)>;
+      if constexpr (std::is_same_v<K, stepping::fixed_step_settings>) {
+        not_below_min(k.dt, "step_controller.dt");
+        if (k.dt > t.max_step)
+          throw invalid_input("step_controller.dt", seconds(k.dt),
+                              "a step <= termination.max_step = " + seconds(t.max_step),
+                              "the fixed controller takes exactly dt; remove termination.max_step or lower dt");
+        const double steps = std::ceil(t.end_time / k.dt * (1.0 - 1e-6));
+        if (steps > static_cast<double>(t.max_steps))
+          throw invalid_input("termination.max_steps", std::to_string(t.max_steps),
+                              "at least end_time / dt = " + seconds(t.end_time) + " / " + seconds(k.dt) + " = " +
+                                  storesep::detail::to_text(steps) + " steps (step_controller.dt is fixed)",
+                              "raise termination.max_steps, raise step_controller.dt or shorten termination.end_time");
+      } else if constexpr (std::is_same_v<K, stepping::fuzzy_controller_settings> ||
+                           std::is_same_v<K, stepping::inverse_rate_settings>) {
+        not_below_min(k.dt_min, "step_controller.dt_min");
+        if (!(k.dt_min < k.dt_max))
+          throw invalid_input("step_controller.dt_max", seconds(k.dt_max), "a step > step_controller.dt_min = " + seconds(k.dt_min));
+        if (!(k.initial_dt >= k.dt_min && k.initial_dt <= k.dt_max))
+          throw invalid_input("step_controller.initial_dt", seconds(k.initial_dt),
+                              "a step in [dt_min, dt_max] = [" + seconds(k.dt_min) + ", " + seconds(k.dt_max) + "]");
+      } else if constexpr (std::is_same_v<K, stepping::angular_rate_limit_settings>) {
+        not_below_min(k.dt_max, "step_controller.dt_max");
+      } else if constexpr (std::is_same_v<K, stepping::error_controlled_settings>) {
+        not_below_min(k.initial_dt, "step_controller.initial_dt");
+      }
+      // Other controllers: the simulator checks every proposed step against min_step.
+    }, *c.step_controller);
   }
   if (!(t.event_tolerance < t.end_time))
     throw invalid_input("termination.event_tolerance", seconds(t.event_tolerance),
@@ -950,7 +915,9 @@ STORESEP_DECL case_spec parse_case(const json& doc, const std::filesystem::path&
   if (r.has("aircraft")) c.aircraft = parse_aircraft(r.child("aircraft", "an object {\"surfaces\", \"bodies\", ...}"));
   else r.optional("aircraft");
   c.integrator = parse_integrator(r.required("integrator", "an integrator name"), ctx);
-  c.step_controller = parse_step_controller(r.child("step_controller", "an object {\"model\": ...}"));
+  // A self-controlled integrator takes no step controller (checked with the pair below).
+  if (r.has("step_controller") || !find_integrator(c.integrator.name)->self_controlled)
+    c.step_controller = parse_step_controller(r.child("step_controller", "an object {\"model\": ...}"));
   if (r.has("constraint")) c.constraint = parse_constraint(r.child("constraint"));
   else r.optional("constraint");
   c.termination = parse_termination(r.child("termination", "an object with \"end_time\""));
@@ -961,16 +928,17 @@ STORESEP_DECL case_spec parse_case(const json& doc, const std::filesystem::path&
     c.output.units = units;
   }
   r.finish();
-  detail::check_step_sizes(c.step_controller, c.termination);
+  detail::check_step_sizes(c);
   detail::check_body_points(c);
 
   // The integrator and the controller must go together (simulator/policies.hpp mandates).
-  const integrator_name& i = *find_integrator(c.integrator.name);
-  const controller_name& k = *find_controller(name_of(c.step_controller.model));
+  const integrator_info& i = *find_integrator(c.integrator.name);
+  const controller_info* k = c.step_controller ? find_controller(controller_name(*c.step_controller)) : nullptr;
   const std::string why = incompatibility(i, k);
   if (!why.empty())
-    throw invalid_input("step_controller.model",
-                        "\"" + std::string(k.name) + "\" with integrator \"" + std::string(i.name) + "\"",
+    throw invalid_input(k ? "step_controller.model" : "step_controller",
+                        k ? "\"" + std::string(k->name) + "\" with integrator \"" + std::string(i.name) + "\""
+                          : std::string("nothing (missing)"),
                         "a step controller that goes with the integrator: " + why,
                         compatible_alternatives(i, k));
   if (c.aero.captive_trajectory && !c.aero.damping)

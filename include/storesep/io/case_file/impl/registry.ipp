@@ -16,19 +16,9 @@ STORESEP_DECL const policy_registry& case_registry() {
     add_native_basic_pairs(r);
     add_native_adaptive_pairs(r);
     add_odeint_pairs(r);
-    const auto missing = r.missing();
-    if (!missing.empty()) {
-      std::string m;
-      for (const std::string& s : missing) m += (m.empty() ? "" : ", ") + s;
-      throw std::logic_error("case registry: legal pairs without a compiled runner: " + m);
-    }
-    for (const registry_entry& e : r.entries()) {
-      const auto* i = find_integrator(e.integrator);
-      const auto* c = find_controller(name_of(e.controller));
-      if (!i || !c || !incompatibility(*i, *c).empty())
-        throw std::logic_error("case registry: compiled pair " + std::string(e.integrator) + " x " +
-                               std::string(name_of(e.controller)) + " is illegal by policy_names.hpp");
-    }
+    if (r.entries().size() != legal_pair_count())
+      throw std::logic_error("case registry: " + std::to_string(r.entries().size()) + " compiled runners for " +
+                             std::to_string(legal_pair_count()) + " legal integrator x controller pairs");
     return r;
   }();
   return reg;

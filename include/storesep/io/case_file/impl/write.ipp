@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <variant>
 
 #include "storesep/io/case_file/detail/json.hpp"
+#include "storesep/io/case_file/detail/schema_archives.hpp"
 
 namespace storesep::io::case_file {
 namespace detail {
@@ -185,60 +187,26 @@ STORESEP_DECL const char* aero_model_name(aero_kind k) {
 STORESEP_DECL const char* ejector_model_name(ejector_kind k) { return detail::ejector_name(k); }
 
 STORESEP_DECL nlohmann::json controller_json(const controller_spec& s) {
-  using detail::json_t;
-  json_t c;
-  c["model"] = std::string(name_of(s.model));
-  auto weights = [&] {
-    json_t w;
-    for (std::size_t i = 0; i < 6; ++i) w[coefficient_names[i]] = s.weights[i];
-    c["weights"] = w;
-  };
-  switch (s.model) {
-    case controller_kind::fixed: c["dt"] = s.dt; break;
-    case controller_kind::error_controlled:
-      c["tolerance"] = json_t{{"relative", s.relative},
-                              {"position", s.position},
-                              {"velocity", s.velocity},
-                              {"attitude", detail::radians(s.attitude)},
-                              {"angular_velocity", detail::radians_per_second(s.angular_velocity)}};
-      c["initial_dt"] = s.initial_dt;
-      c["safety"] = s.safety;
-      c["shrink_limit"] = s.shrink_limit;
-      c["grow_limit"] = s.grow_limit;
-      break;
-    case controller_kind::angular_rate_limit:
-      c["ratio"] = detail::radians(s.ratio);
-      c["dt_max"] = s.dt_max;
-      break;
-    case controller_kind::fuzzy_logic:
-      c["dt_min"] = s.dt_min;
-      c["dt_max"] = s.dt_max;
-      c["initial_dt"] = s.initial_dt;
-      c["cm_alpha"] = s.cm_alpha;
-      c["stability_scale"] = s.stability_scale;
-      c["lift_to_weight_scale"] = s.lift_to_weight_scale;
-      c["rate_low"] = s.rate_low;
-      c["rate_high"] = s.rate_high;
-      weights();
-      break;
-    case controller_kind::inverse_rate_law:
-      c["gain"] = s.gain;
-      c["dt_min"] = s.dt_min;
-      c["dt_max"] = s.dt_max;
-      c["initial_dt"] = s.initial_dt;
-      weights();
-      break;
-    case controller_kind::odeint_step_control: c["initial_dt"] = s.initial_dt; break;
-  }
+  nlohmann::json c = std::visit([](const auto& k) { return detail::schema_writer::written(k); }, s);
+  c["model"] = std::string(controller_name(s));
   return c;
 }
 
 STORESEP_DECL nlohmann::json integrator_json(const integrator_spec& s) {
-  const integrator_name* i = find_integrator(s.name);
-  if (i && i->adapts_own_step)
-    return nlohmann::json{{"name", s.name},
-                          {"tolerance", {{"absolute", s.absolute_tolerance}, {"relative", s.relative_tolerance}}}};
-  return s.name;
+  if (!s.self_control) return s.name;
+  nlohmann::json j = detail::schema_writer::written(*s.self_control);
+  j["name"] = s.name;
+  return j;
+}
+
+STORESEP_DECL std::string controller_summary(const controller_spec& s) {
+  return std::string(controller_name(s)) + " (" +
+         std::visit([](const auto& k) { return detail::schema_printer::printed(k); }, s) + ")";
+}
+
+STORESEP_DECL std::string integrator_summary(const integrator_spec& s) {
+  if (!s.self_control) return s.name;
+  return s.name + " (" + detail::schema_printer::printed(*s.self_control) + ", its own step control)";
 }
 
 STORESEP_DECL nlohmann::json to_json(const case_spec& c) {
@@ -397,7 +365,7 @@ STORESEP_DECL nlohmann::json to_json(const case_spec& c) {
   if (c.aircraft) j["aircraft"] = detail::aircraft_json(*c.aircraft);
 
   j["integrator"] = integrator_json(c.integrator);
-  j["step_controller"] = controller_json(c.step_controller);
+  if (c.step_controller) j["step_controller"] = controller_json(*c.step_controller);
 
   if (c.constraint) {
     json_t k;

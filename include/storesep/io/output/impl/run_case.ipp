@@ -34,24 +34,6 @@ STORESEP_DECL std::string fixed(double v, int digits) {
   return os.str();
 }
 
-STORESEP_DECL std::string controller_text(const case_file::controller_spec& c) {
-  using case_file::controller_kind;
-  std::ostringstream os;
-  os << case_file::name_of(c.model);
-  switch (c.model) {
-    case controller_kind::fixed: os << " dt = " << c.dt << " s"; break;
-    case controller_kind::error_controlled:
-      os << " rtol = " << c.relative << ", atol = " << c.position << " m, " << c.velocity << " m/s, "
-         << c.attitude << " rad, " << c.angular_velocity << " rad/s";
-      break;
-    case controller_kind::angular_rate_limit: os << " |w| dt <= " << c.ratio << " rad, dt <= " << c.dt_max << " s"; break;
-    case controller_kind::fuzzy_logic:
-    case controller_kind::inverse_rate_law: os << " dt in [" << c.dt_min << ", " << c.dt_max << "] s"; break;
-    case controller_kind::odeint_step_control: os << " (odeint's own)"; break;
-  }
-  return os.str();
-}
-
 STORESEP_DECL void describe_case(const case_file::loaded_case& lc, const output_units& u, std::ostream& out) {
   const case_file::case_spec& c = lc.spec;
   const case_file::case_setup& s = lc.setup;
@@ -83,7 +65,8 @@ STORESEP_DECL void describe_case(const case_file::loaded_case& lc, const output_
   if (s.critical_mach)
     out << "              estimated critical Mach of the configuration " << fixed(*s.critical_mach, 3) << "\n";
   if (c.aero.model == case_file::aero_kind::none) out << "  *** NOTE: " << no_aero_notice() << "\n";
-  out << "  integrator: " << c.integrator.name << "; step controller: " << controller_text(c.step_controller)
+  out << "  integrator: " << case_file::integrator_summary(c.integrator) << "; step controller: "
+      << (c.step_controller ? case_file::controller_summary(*c.step_controller) : std::string("none (self-controlled integrator)"))
       << "; end time " << c.termination.end_time << " s";
   if (std::isfinite(c.termination.max_distance_from_carriage))
     out << " or " << fixed(c.termination.max_distance_from_carriage / u.length, 3) << " " << u.length_name
@@ -147,10 +130,10 @@ STORESEP_DECL int run_case(const run_request& req, const case_file::policy_regis
   const auto max_bytes = static_cast<std::uintmax_t>(spec.output.max_bytes);  // max_steps: in setup.options
 
   // 2. the compiled policies
-  const case_file::case_runner runner = registry.find(spec.integrator.name, spec.step_controller.model);
+  const case_file::case_runner runner = registry.find(spec);
   if (!runner) {
     err << "storesep_run: internal error: no compiled runner for integrator \"" << spec.integrator.name
-        << "\" with step_controller \"" << case_file::name_of(spec.step_controller.model) << "\"\n";
+        << "\" with step_controller \"" << case_file::controller_name_of(spec) << "\"\n";
     return internal_error;
   }
 
@@ -247,7 +230,7 @@ STORESEP_DECL int run_case(const run_request& req, const case_file::policy_regis
   sum.warnings = loaded->setup.warnings;
   sum.critical_mach = loaded->setup.critical_mach;
   sum.aero_description = loaded->setup.aero_description;
-  sum.integrator = spec.integrator.name;
+  sum.integrator = spec.integrator;
   sum.step_controller = spec.step_controller;
   sum.units = u;
   sum.wall_time = wall;

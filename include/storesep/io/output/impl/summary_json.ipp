@@ -25,8 +25,8 @@ STORESEP_DECL nlohmann::json to_json(const run_summary& s) {
   if (!s.aero_description.empty()) j["aero_description"] = s.aero_description;
   if (s.critical_mach) j["critical_mach_estimate"] = *s.critical_mach;
   j["warnings"] = s.warnings;
-  j["integrator"] = s.integrator;
-  j["step_controller"] = case_file::controller_json(s.step_controller);
+  j["integrator"] = case_file::integrator_json(s.integrator);
+  if (s.step_controller) j["step_controller"] = case_file::controller_json(*s.step_controller);
   j["units"] = s.units.name();
   j["t_final"] = s.t_final;
   if (s.final_state) {

@@ -1,6 +1,6 @@
 // Step control with odeint: storesep's error_controlled driving odeint's error steppers, and
-// odeint's own controlled steppers under stepping::odeint_step_control, on a torque-free
-// asymmetric body; restart files with an FSAL stepper.
+// odeint's controlled steppers as self-controlled integrators (no step controller, issue 9
+// item 6), on a torque-free asymmetric body; restart files with an FSAL stepper.
 #include "integrators/odeint_problems.hpp"
 #include "support/validation_figure.hpp"
 
@@ -24,6 +24,11 @@ template <class Integrator, class Controller>
 run_result<double> torque_free_run(Integrator integ, Controller ctrl) {
   return test::run_to<Integrator, Controller, test::torque_free_loads>(end_time, std::move(integ),
                                                                       std::move(ctrl));
+}
+
+template <class Integrator>
+run_result<double> torque_free_run(Integrator integ) {
+  return test::run_self_controlled<Integrator, test::torque_free_loads>(end_time, std::move(integ));
 }
 
 // Why "error below 10 tol (1 + max|x|)": each accepted step has a scaled local error ≤ 1,
@@ -61,12 +66,13 @@ TEMPLATE_TEST_CASE("error_controlled driving an odeint error stepper meets its t
   }
 }
 
-TEMPLATE_TEST_CASE("odeint's controlled steppers under odeint_step_control meet their tolerance on a torque-free asymmetric body",
-                   "[odeint][stepping][odeint_step_control]", odeint_controlled_dopri5<double>,
+TEMPLATE_TEST_CASE("odeint's controlled steppers, controlling their own step, meet their tolerance on a torque-free asymmetric body",
+                   "[odeint][stepping][self_controlled]", odeint_controlled_dopri5<double>,
                    odeint_controlled_cash_karp54<double>) {
+  static_assert(SelfControlled<TestType>);
   double previous_error = 0.0;
   for (double tol : {1e-8, 1e-10}) {
-    const auto r = torque_free_run(TestType(tol, tol), stepping::odeint_step_control<double>(0.1));
+    const auto r = torque_free_run(TestType(tol, tol, 0.1));  // first step 0.1 s
     const double e = test::distance(r.state, torque_free_reference());
     INFO("tol " << tol << ": error " << e << ", " << r.accepted_steps << " accepted, "
                 << r.rejected_steps << " rejected");
@@ -81,34 +87,35 @@ TEMPLATE_TEST_CASE("odeint's controlled steppers under odeint_step_control meet 
   }
 }
 
-TEST_CASE("odeint_step_control accepts what odeint accepted and proposes odeint's next step",
-          "[odeint][stepping][odeint_step_control]") {
-  const stepping::odeint_step_control<double> ctl(2e-3);
-  rigid_body_state<double> x;
-  load_breakdown<double> b;
-  const auto store = test::asymmetric_body();
-  const flight_condition<double> flight;
-  CHECK(ctl.initial_step({0.0, x, b, store, flight}) == 2e-3);
+TEST_CASE("A self-controlled integrator's try_step: odeint's verdict and next step, the start state kept on rejection",
+          "[odeint][stepping][self_controlled]") {
+  using P = test::odeint_test_policies<odeint_controlled_dopri5<double>, void>;
+  auto sim = test::make_sim<P>(odeint_controlled_dopri5<double>(1e-10, 1e-10));
+  auto sys = sim.make_system();  // gravity and the coupled loads
+  const rigid_body_state<double> x = test::tumbling_state();
+  odeint_controlled_dopri5<double> c(1e-10, 1e-10, 2e-3);
+  CHECK(c.initial_step() == 2e-3);
 
-  step_attempt<double> a{0.0, 1e-3, x, x};
-  a.accepted_by_integrator = false;
-  a.suggested_dt = 4e-4;
-  step_decision<double> d = ctl.decide(a);
-  CHECK_FALSE(d.accept);
-  CHECK(d.next_dt == 4e-4);
+  // 0.1 s at 1e-10: far outside the tolerance, so odeint rejects and proposes less.
+  const controlled_step_outcome<double> big = c.try_step(sys, x, 0.0, 0.1);
+  CHECK_FALSE(big.accepted);
+  CHECK(big.next_dt > 0.0);
+  CHECK(big.next_dt < 0.1);
+  CHECK(to_flat(big.state) == to_flat(x));
 
-  a.accepted_by_integrator = true;
-  a.suggested_dt = 3e-3;
-  d = ctl.decide(a);
-  CHECK(d.accept);
-  CHECK(d.next_dt == 3e-3);
+  // odeint's own proposal, retried until it passes (what the engine does), is then accepted.
+  controlled_step_outcome<double> o = big;
+  int tries = 0;
+  while (!o.accepted && ++tries < 50) o = c.try_step(sys, x, 0.0, o.next_dt);
+  REQUIRE(o.accepted);
+  CHECK(o.dt_taken > 0.0);
+  CHECK(o.dt_taken < 0.1);
+  CHECK(o.next_dt > 0.0);
 
-  a.suggested_dt = 0.0;  // an integrator that suggests nothing: keep the step
-  CHECK(ctl.decide(a).next_dt == 1e-3);
-
-  CHECK_THROWS_AS(stepping::odeint_step_control<double>(0.0), invalid_input);
   CHECK_THROWS_AS(odeint_controlled_dopri5<double>(-1.0, 1e-6), invalid_input);
   CHECK_THROWS_AS(odeint_dense_dopri5<double>(1e-6, std::nan("")), invalid_input);
+  CHECK_THROWS_AS(odeint_dense_dopri5<double>(1e-6, 1e-6, 0.0), invalid_input);
+  CHECK(odeint_dense_dopri5<double>(self_control_settings{{1e-7, 1e-8}, 5e-4}).initial_step() == 5e-4);
 }
 
 TEMPLATE_TEST_CASE("A run with an odeint stepper continued from a restart text is bit-identical to one that never stopped",

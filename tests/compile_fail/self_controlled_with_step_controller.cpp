@@ -1,17 +1,17 @@
-// expected-error: an integrator that adapts its own step \(odeint controlled or dense output\) goes with stepping::odeint_step_control
+// expected-error: policies::integrator controls its own step \(odeint controlled or dense output\): it takes no step controller
 // An odeint controlled stepper decides its own steps; pairing it with fixed_step (the default
 // controller) would silently discard odeint's step control, so the mandate refuses it.
-// With -DSTORESEP_COMPILE_FAIL_CONTROL the controller is odeint_step_control and it compiles.
+// With -DSTORESEP_COMPILE_FAIL_CONTROL the policy set says `using step_controller = void;`
+// and it compiles.
 #include "storesep/integrators/odeint.hpp"
 #include "storesep/simulator.hpp"
-#include "storesep/stepping/odeint_step_control.hpp"
 
 using namespace storesep;
 
 struct my_policies : default_policies<double> {
   using integrator = integrators::odeint_controlled_dopri5<double>;
 #ifdef STORESEP_COMPILE_FAIL_CONTROL
-  using step_controller = stepping::odeint_step_control<double>;
+  using step_controller = void;
 #endif
 };
 
