@@ -8,6 +8,8 @@
 
 #include "storesep/io/case_file/controller_list.hpp"
 #include "storesep/io/case_file/detail/schema_archives.hpp"
+#include "storesep/io/case_file/policy_catalogue.hpp"
+#include "storesep/io/case_file/registry.hpp"
 
 // Every test file is one namespace (tests/CMakeLists.txt: unity builds).
 namespace STORESEP_UNITY_ID {
@@ -190,6 +192,34 @@ TEST_CASE("Every controller of controller_list and the self-controlled integrato
     STATIC_REQUIRE(std::is_constructible_v<C, const typename C::settings_type&>);
     CHECK(controller_list::index_of(entry.name) < controller_list::size);
   });
+}
+
+// The registry is made from the two lists and the types' traits (issue 9 items 1 and 6): every
+// legal pair has a runner, no illegal one does. The count is independent of the registry: the
+// catalogue counts the pairs its rules allow (self-controlled integrators once, without a
+// controller), here checked against a count written out by hand for today's lists.
+TEST_CASE("The case registry holds exactly the legal integrator x controller pairs of the two lists",
+          "[case_file][schema][registry]") {
+  using namespace storesep::io::case_file;
+  const policy_registry& reg = case_registry();
+  // 13 integrators: 3 self-controlled (one runner each), 10 steppers x 4 controllers that need
+  // no error estimate, + error_controlled with the 4 steppers that have one.
+  CHECK(legal_pair_count() == 3 + 10 * 4 + 4);
+  CHECK(reg.entries().size() == legal_pair_count());
+  for (const integrator_info& i : integrator_catalogue()) {
+    INFO(i.name);
+    CHECK((reg.find(i.name, "") != nullptr) == i.self_controlled);
+    for (const controller_info& c : controller_catalogue())
+      CHECK((reg.find(i.name, c.name) != nullptr) == incompatibility(i, &c).empty());
+  }
+  CHECK(reg.find("odeint_dense_dopri5", "") != nullptr);
+  CHECK(reg.find("odeint_dense_dopri5", "fixed") == nullptr);
+  CHECK(reg.find("classic_rk4", "error_controlled") == nullptr);
+  CHECK(reg.find("odeint_dopri5", "error_controlled") != nullptr);
+  CHECK(find_integrator("odeint_controlled_cash_karp54")->self_controlled);
+  CHECK(find_integrator("dormand_prince54")->has_error_estimate);
+  CHECK(find_controller("error_controlled")->requires_error_estimate);
+  CHECK(find_controller("odeint_step_control") == nullptr);
 }
 
 }  // namespace STORESEP_UNITY_ID

@@ -207,7 +207,7 @@ TEST_CASE("The fuzzy controller computes L/W at carriage from the aerodynamic no
   load_breakdown<double> b1 = b0;
   b1.coefficients.CN = 0.81;
   b1.coefficients.Cm = 0.02;
-  const step_attempt<double> a{0.0, 1e-3, x, x, nullptr, 0, true, 0.0, &b1, false};
+  const step_attempt<double> a{0.0, 1e-3, x, x, nullptr, 0, &b1, false};
   const step_decision<double> d = c.decide(a);
   CHECK(d.accept);
   const double q = (0.01 + 2.0 * 0.02) / 8.0 / 1e-3;
@@ -223,7 +223,7 @@ TEST_CASE("The fuzzy controller computes L/W at carriage from the aerodynamic no
   restored.serialize_state(in);
   load_breakdown<double> b2 = b1;
   b2.coefficients.Cn = 0.05;
-  const step_attempt<double> a2{1e-3, d.next_dt, x, x, nullptr, 0, true, 0.0, &b2, false};
+  const step_attempt<double> a2{1e-3, d.next_dt, x, x, nullptr, 0, &b2, false};
   CHECK(restored.decide(a2).next_dt == c.decide(a2).next_dt);
   CHECK(restored.lift_to_weight() == c.lift_to_weight());
 }
@@ -253,7 +253,7 @@ TEST_CASE("On dual numbers the fuzzy and K/Q controllers propose the double run'
     b1.coefficients.Cm = S(-0.01);
     const controller_start<S> start{S(0), x, b0, mp, fc, S(0.2)};
     const double first = value_of(controller.initial_step(start));
-    const step_attempt<S> a{S(0), S(first), x, x, nullptr, 0, true, S(0), &b1, false};
+    const step_attempt<S> a{S(0), S(first), x, x, nullptr, 0, &b1, false};
     return std::pair{first, value_of(controller.decide(a).next_dt)};
   };
   const auto fd = propose(fuzzy_logic_controller<double>(s), 0.0, store, flight);

@@ -43,7 +43,7 @@ struct judge {
   load_breakdown<double> loads{};
   step_attempt<double> at(double t, double dt, const aero_coefficients<double>& c) {
     loads.coefficients = c;
-    return {t, dt, x, x, nullptr, 0, true, 0.0, &loads, false};
+    return {t, dt, x, x, nullptr, 0, &loads, false};
   }
 };
 

@@ -10,7 +10,9 @@
 /// ends the run at carriage, before any step (that sample's `is_last` is still false).
 ///
 /// Optional members, detected when present:
-/// - `static constexpr bool needs_loads = true;` the sample then carries the load breakdown;
+/// - `static constexpr bool needs_loads = true;` the sample then carries the load breakdown (a
+///   near miss of the name, `need_loads`, `requires_loads`, ..., or a `needs_loads` that is not a
+///   `static constexpr bool`, does not compile: the observer would read a null `loads`);
 /// - `bool wants(std::size_t step, double t) const;` decimation: when false the observer is not
 ///   called and nothing is computed for it.
 /// Observers are passed to `run` as a pack and composed statically, so an unused feature costs
@@ -20,6 +22,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "storesep/core/policy_hooks.hpp"
 #include "storesep/core/state.hpp"
 #include "storesep/loads/load_breakdown.hpp"
 
@@ -39,12 +42,36 @@ struct step_sample {
 };
 
 namespace detail {
+namespace observer_probes {
+STORESEP_MEMBER_PROBE(needs_loads)
+STORESEP_MEMBER_PROBE(need_loads)
+STORESEP_MEMBER_PROBE(needs_load)
+STORESEP_MEMBER_PROBE(requires_loads)
+STORESEP_MEMBER_PROBE(wants_loads)
+STORESEP_MEMBER_PROBE(uses_loads)
+}  // namespace observer_probes
+
+/// The observer's `needs_loads` trait, checked as the controllers' traits are
+/// (stepping/concepts.hpp): spelt so, and a `static constexpr bool`.
 template <class O>
 constexpr bool observer_needs_loads() {
-  if constexpr (requires { std::remove_cvref_t<O>::needs_loads; })
-    return std::remove_cvref_t<O>::needs_loads;
-  else
+  using T = std::remove_cvref_t<O>;
+  namespace p = observer_probes;
+  static_assert(!hooks::detail::names_any<T, p::names_need_loads, p::names_needs_load, p::names_requires_loads,
+                                          p::names_wants_loads, p::names_uses_loads>(),
+                "an observer has `need_loads`, `needs_load`, `requires_loads` or a similar name, which the engine "
+                "never reads: the trait is spelt `static constexpr bool needs_loads = true;` (the samples then "
+                "carry `loads`).");
+  if constexpr (requires { T::needs_loads; }) {
+    static_assert(std::is_same_v<decltype(T::needs_loads), const bool> &&
+                      requires { typename std::bool_constant<T::needs_loads>; },
+                  "an observer's `needs_loads` must be `static constexpr bool needs_loads = ...;`.");
+    return T::needs_loads;
+  } else {
+    static_assert(!hooks::names<T, p::names_needs_loads>(),
+                  "an observer's `needs_loads` must be `static constexpr bool needs_loads = ...;`.");
     return false;
+  }
 }
 template <class O>
 bool observer_wants(const O& o, std::size_t step, double t) {
