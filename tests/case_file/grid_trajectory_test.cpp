@@ -32,6 +32,19 @@ struct end_state {
 /// the grid, the lattice and the loads are the same code, over a quarter of the path).
 constexpr double end_time = test::full_or_coarse(0.4, 0.1);
 
+/// Under the sanitizers (tests/support/coarse_settings.hpp) the refined grid of the first 0.1 s:
+/// spacing 0.2 m instead of 0.1, a 0.5 m drop instead of 2 m (the CG falls 0.25 m in 0.1 s; the
+/// box reaches drop + margin = 0.85 m below its carriage position) and path_tolerance 3 % of V
+/// instead of 1 %. It is still sampled, refined along the path (one round) and interpolated, at
+/// 60,320 nodes against 267,546 and a quarter of the set-up time (Release: 0.63 s against 2.7 s).
+void coarse_grid_under_sanitizers(case_file::case_spec& c) {
+  if (!test::coarse_under_sanitizers) return;
+  case_file::flowfield_spec& f = c.aero.slender_body.flowfield;
+  f.spacing = 0.2;
+  f.drop_distance = 0.5;
+  f.path_tolerance = 0.03;
+}
+
 /// The flagship at Δt = 1 ms (10× the case's step; RK4's step error at 1 ms is far below the
 /// bounds checked here, report: BM_GenericRelease_StepConvergence) with `edit` applied.
 template <class Edit>
@@ -55,12 +68,17 @@ TEST_CASE("The flagship trajectory through the refined flowfield grid matches di
   // Direct evaluation is the reference (the grid only interpolates it). The refined grid's error
   // at the store's load points is at most ~1 % of V (printed in the description); the loads
   // depend on it smoothly, so over 0.4 s the attitude must agree to 0.1 deg and the CG to 1 mm.
+  // Under the sanitizers the same bounds hold over 0.1 s on the coarse grid (3 % of V,
+  // coarse_grid_under_sanitizers; Release at these settings: 0.007 deg and 0.02 mm).
   const end_state direct = run_flagship([](case_file::case_spec& c) {
     c.aero.slender_body.flowfield.model = case_file::flowfield_kind::vortex_lattice;
   });
-  const end_state grid = run_flagship([](case_file::case_spec&) {});
-  // The uniform 0.1 m grid of before (a tolerance it meets without refinement).
-  const end_state uniform = run_flagship([](case_file::case_spec& c) { c.aero.slender_body.flowfield.path_tolerance = 0.5; });
+  const end_state grid = run_flagship([](case_file::case_spec& c) { coarse_grid_under_sanitizers(c); });
+  // The uniform 0.1 m grid of before (a tolerance it meets without refinement), for the printed
+  // comparison only: not built under the sanitizers (a third grid; the refined one covers its code).
+  const end_state uniform = test::coarse_under_sanitizers ? direct : run_flagship([](case_file::case_spec& c) {
+    c.aero.slender_body.flowfield.path_tolerance = 0.5;
+  });
   auto report = [&](const char* name, const end_state& e) {
     std::cout << name << ": x y z " << e.p_m.transpose() << " m, psi theta phi " << e.attitude_deg.psi << " "
               << e.attitude_deg.theta << " " << e.attitude_deg.phi << " deg; minus direct: dp "
@@ -70,7 +88,7 @@ TEST_CASE("The flagship trajectory through the refined flowfield grid matches di
   };
   report("direct ", direct);
   report("refined", grid);
-  report("uniform", uniform);
+  if (!test::coarse_under_sanitizers) report("uniform", uniform);
   std::cout << grid.aero << "\n";
   for (auto [name, g, d] : {std::tuple{"theta at 0.4 s", grid.attitude_deg.theta, direct.attitude_deg.theta},
                              std::tuple{"psi at 0.4 s", grid.attitude_deg.psi, direct.attitude_deg.psi},
@@ -98,10 +116,15 @@ TEST_CASE("The flagship's trajectory responds to CA as the axial force's impulse
   for (double ca : {0.3, 0.5 * CA, CA, 1.5 * CA}) {
     // The uniform 0.1 m grid (path_tolerance 0.5: no refinement): the axial impulse does not
     // depend on the grid's few-% error near the pylon, and four refined grids would cost
-    // minutes under the sanitizers.
+    // minutes under the sanitizers. Under the sanitizers the lattice is evaluated directly (the
+    // reference the grid interpolates; the test above builds and refines the grid): any grid's
+    // set-up evaluates the field directly at the load points of 1200 path poses
+    // (build_slender_body.hpp path_poses), 3x the 0.1 s trajectory's own evaluations.
     runs.emplace_back(ca, run_flagship([ca](case_file::case_spec& c) {
                         c.aero.slender_body.axial_force_coefficient = ca;
                         c.aero.slender_body.flowfield.path_tolerance = 0.5;
+                        if (test::coarse_under_sanitizers)
+                          c.aero.slender_body.flowfield.model = case_file::flowfield_kind::vortex_lattice;
                       }));
     const end_state& e = runs.back().second;
     std::cout << "CA " << ca << ": x " << e.p_m.x() << " m, z " << e.p_m.z() << " m, theta " << e.attitude_deg.theta

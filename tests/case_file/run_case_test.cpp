@@ -26,6 +26,22 @@ using test::lines_of;
 test::run_outcome run(const std::filesystem::path& file, const std::filesystem::path& out_dir) {
   return test::run_in_process(file, out_dir);
 }
+
+/// The flagship case file; under the sanitizers (tests/support/coarse_settings.hpp) a copy in
+/// `dir` whose grid starts at 0.2 m instead of 0.1 m and is refined to 4 % of V instead of 1 %:
+/// the runner still samples, refines (the tolerance is met: 2.8 % at the held-out poses, so no
+/// grid warning joins the Mach one) and writes every file over the whole 0.4 s path, at 66,120
+/// nodes against 267,546 (set-up in Release 1.1 s against 2.7 s). The checks below are
+/// qualitative (events, signs, theta's peak, the files' consistency) and hold on either grid
+/// (Release, coarse: cut-offs within 5 us and final theta within 0.03 deg of the full grid's).
+std::filesystem::path flagship_case(const test::temp_dir& dir) {
+  const std::filesystem::path file = std::filesystem::path(STORESEP_TEST_DATA_DIR) / "generic_store_release.json";
+  if (!test::coarse_under_sanitizers) return file;
+  json c = test::json_of(file);
+  c["aero"]["flowfield"]["spacing"]["value"] = 0.2;
+  c["aero"]["flowfield"]["path_tolerance"] = 0.04;
+  return dir.write("generic_store_release_coarse.json", c.dump(2));
+}
 }  // namespace
 
 TEST_CASE("A bad case is reported with its key path and nothing is written", "[case_file][runner]") {
@@ -58,10 +74,11 @@ TEST_CASE("A bad case is reported with its key path and nothing is written", "[c
 
 TEST_CASE("The flagship run writes its files with machine-readable headers, the piston cut-offs as "
           "events and the warning that M 0.95 is outside the aero model's validity (report 003 Table 1)",
-          "[case_file][runner]") {
+          "[case_file][runner][coarse_under_sanitizers]") {
   test::temp_dir dir;
   const std::filesystem::path out = dir.path() / "flagship";
-  const test::run_outcome r = run(std::filesystem::path(STORESEP_TEST_DATA_DIR) / "generic_store_release.json", out);
+  const std::filesystem::path flagship = flagship_case(dir);
+  const test::run_outcome r = run(flagship, out);
   INFO(r.out << r.err);
   REQUIRE(r.code == output::ok);
   CHECK_THAT(r.err, Contains("WARNING: M 0.95 exceeds the configuration's estimated critical Mach"));
@@ -114,8 +131,7 @@ TEST_CASE("The flagship run writes its files with machine-readable headers, the 
   CHECK(row[5] < theta_max - 1.0);
 
   // The resolved case reads back as the same setup.
-  CHECK(case_file::parse_case_file(out / "case_resolved.json") ==
-        case_file::parse_case_file(std::filesystem::path(STORESEP_TEST_DATA_DIR) / "generic_store_release.json"));
+  CHECK(case_file::parse_case_file(out / "case_resolved.json") == case_file::parse_case_file(flagship));
 }
 
 TEST_CASE("A run that fails writes its files marked partial, with the failure in the summary",
