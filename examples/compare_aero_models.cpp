@@ -106,9 +106,11 @@ int main(int argc, char** argv) {
                  "body and fins\n";
     return 2;
   }
-  slender_body_spec sb = base.aero.slender_body;
+  const slender_body_spec* given = std::get_if<slender_body_spec>(&base.aero);
+  slender_body_spec sb = given ? *given : slender_body_spec{};
+  sb.damping.reset();  // the variants compare the models alone
   if (CA) sb.axial_force_coefficient = *CA;
-  else if (base.aero.model != aero_kind::slender_body) {
+  else if (!given) {
     std::cerr << "storesep_compare_aero: the case's aero model is not slender_body: give the axial-force coefficient "
                  "with --CA\n";
     return 2;
@@ -120,9 +122,9 @@ int main(int argc, char** argv) {
     case_spec s = base;
     s.aero = aero_spec{};
     if (ff) {
-      s.aero.model = aero_kind::slender_body;
-      s.aero.slender_body = sb;
-      s.aero.slender_body.flowfield.model = *ff;
+      slender_body_spec m = sb;
+      m.flowfield.model = *ff;
+      s.aero = m;
     }
     variants.push_back({name, std::move(s)});
   };

@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
 
   std::cout << "storesep_compare: case \"" << lc->spec.name << "\", end time " << T << " s, "
             << reg.entries().size() << " integrator x controller pairs, wall time = median of " << repeat << "\n";
-  if (lc->spec.aero.model == aero_kind::none)
+  if (without_aero(lc->spec.aero))
     std::cout << "  note: aero model \"none\": no aerodynamic loads (ejector and gravity only)\n";
 
   // Events (piston cut-offs) are located to 1e-14 s in every run, not the default 1e-10 s: an

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   std::cout << "storesep_dt_study: case \"" << lc->spec.name << "\", integrator " << integrator << ", end time " << T
             << " s\n";
-  if (lc->spec.aero.model == aero_kind::none)
+  if (without_aero(lc->spec.aero))
     std::cout << "  note: aero model \"none\": no aerodynamic loads (ejector and gravity only)\n";
   for (double dt : steps) {
     case_setup s = lc->setup;

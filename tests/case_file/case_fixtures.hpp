@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <variant>
 
 #include <nlohmann/json.hpp>
 
@@ -84,8 +85,9 @@ invalid_input thrown_by(F&& f) {
 /// set-up (minutes under ASan at the flagship's 267,546 nodes) is checked by
 /// tests/aero_aircraft/flowfield_grid_test.cpp and tests/case_file/grid_trajectory_test.cpp.
 inline io::case_file::case_spec coarse_for_sanitizers(io::case_file::case_spec s) {
-  if (coarse_under_sanitizers && s.aero.slender_body.flowfield.model == io::case_file::flowfield_kind::grid)
-    s.aero.slender_body.flowfield.model = io::case_file::flowfield_kind::vortex_lattice;
+  auto* sb = std::get_if<io::case_file::slender_body_spec>(&s.aero);
+  if (coarse_under_sanitizers && sb && sb->flowfield.model == io::case_file::flowfield_kind::grid)
+    sb->flowfield.model = io::case_file::flowfield_kind::vortex_lattice;
   return s;
 }
 

@@ -56,11 +56,11 @@ TEST_CASE("The flagship trajectory through the refined flowfield grid matches di
   // at the store's load points is at most ~1 % of V (printed in the description); the loads
   // depend on it smoothly, so over 0.4 s the attitude must agree to 0.1 deg and the CG to 1 mm.
   const end_state direct = run_flagship([](case_file::case_spec& c) {
-    c.aero.slender_body.flowfield.model = case_file::flowfield_kind::vortex_lattice;
+    std::get<case_file::slender_body_spec>(c.aero).flowfield.model = case_file::flowfield_kind::vortex_lattice;
   });
   const end_state grid = run_flagship([](case_file::case_spec&) {});
   // The uniform 0.1 m grid of before (a tolerance it meets without refinement).
-  const end_state uniform = run_flagship([](case_file::case_spec& c) { c.aero.slender_body.flowfield.path_tolerance = 0.5; });
+  const end_state uniform = run_flagship([](case_file::case_spec& c) { std::get<case_file::slender_body_spec>(c.aero).flowfield.path_tolerance = 0.5; });
   auto report = [&](const char* name, const end_state& e) {
     std::cout << name << ": x y z " << e.p_m.transpose() << " m, psi theta phi " << e.attitude_deg.psi << " "
               << e.attitude_deg.theta << " " << e.attitude_deg.phi << " deg; minus direct: dp "
@@ -91,7 +91,7 @@ TEST_CASE("The flagship's trajectory responds to CA as the axial force's impulse
   // body axis, which stays within 10 deg of the flight direction: cos ≥ 0.985; the aircraft's
   // perturbation of the local dynamic pressure is a few %): within 5 % of that.
   const case_file::case_spec base = case_file::parse_case_file(flagship);
-  const double CA = base.aero.slender_body.axial_force_coefficient;
+  const double CA = std::get<case_file::slender_body_spec>(base.aero).axial_force_coefficient;
   const double q = 0.5 * base.flight.density * base.flight.airspeed * base.flight.airspeed;
   const double S = base.store.reference_area, m = base.store.mass, t = end_time;
   std::vector<std::pair<double, end_state>> runs;
@@ -100,8 +100,8 @@ TEST_CASE("The flagship's trajectory responds to CA as the axial force's impulse
     // depend on the grid's few-% error near the pylon, and four refined grids would cost
     // minutes under the sanitizers.
     runs.emplace_back(ca, run_flagship([ca](case_file::case_spec& c) {
-                        c.aero.slender_body.axial_force_coefficient = ca;
-                        c.aero.slender_body.flowfield.path_tolerance = 0.5;
+                        std::get<case_file::slender_body_spec>(c.aero).axial_force_coefficient = ca;
+                        std::get<case_file::slender_body_spec>(c.aero).flowfield.path_tolerance = 0.5;
                       }));
     const end_state& e = runs.back().second;
     std::cout << "CA " << ca << ": x " << e.p_m.x() << " m, z " << e.p_m.z() << " m, theta " << e.attitude_deg.theta

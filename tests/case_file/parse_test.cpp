@@ -52,8 +52,8 @@ TEST_CASE("The flagship case reads report 003 Table 1 and D.5 as report 001 Tabl
   CHECK_THAT(c.setup.flight.mach(), WithinRel(0.95, 1e-14));
   CHECK_THAT(c.setup.flight.gravity, WithinRel(units::standard_gravity, 1e-5));
   // Report 002's engineering aero: slender body in the WL/AD wing/pylon flowfield (grid).
-  CHECK(c.spec.aero.model == aero_kind::slender_body);
-  CHECK(c.spec.aero.slender_body.flowfield.model == flowfield_kind::grid);
+  REQUIRE(std::holds_alternative<slender_body_spec>(c.spec.aero));
+  CHECK(std::get<slender_body_spec>(c.spec.aero).flowfield.model == flowfield_kind::grid);
   REQUIRE(c.spec.store.geometry);
   CHECK_THAT(c.spec.store.geometry->fins[0].root_chord, WithinAbs(0.38, 1e-12));
   REQUIRE(c.spec.aircraft);
@@ -104,21 +104,21 @@ TEST_CASE("CSV data next to the case is read with the units of its header and of
   json c = test::valid_case();
   c["aero"] = {{"model", "coefficient_history"}, {"csv", "history.csv"}, {"out_of_range", "clamp"}};
   case_spec s = parse_case(c, dir.path(), "t");
-  REQUIRE(s.aero.times.size() == 3);
-  CHECK(s.aero.times[1] == Approx(0.010).epsilon(1e-14));
-  CHECK(s.aero.rows[2][4] == 0.1);   // Cm
-  CHECK(s.aero.rows[2][1] == 0.0);   // CY: column absent, zero
-  CHECK(s.aero.out_of_range == range_policy::clamp);
+  REQUIRE(std::get<coefficient_history_spec>(s.aero).table.times.size() == 3);
+  CHECK(std::get<coefficient_history_spec>(s.aero).table.times[1] == Approx(0.010).epsilon(1e-14));
+  CHECK(std::get<coefficient_history_spec>(s.aero).table.rows[2][4] == 0.1);   // Cm
+  CHECK(std::get<coefficient_history_spec>(s.aero).table.rows[2][1] == 0.0);   // CY: column absent, zero
+  CHECK(std::get<coefficient_history_spec>(s.aero).out_of_range == range_policy::clamp);
 
   c["aero"] = {{"model", "grid_table"}, {"csv", "grid.csv"}, {"damping", {{"Cmq", -50}}}};
   s = parse_case(c, dir.path(), "t");
-  REQUIRE(s.aero.axes.size() == 2);
-  CHECK(s.aero.axes[0].name == "dz");
-  CHECK(s.aero.axes[0].nodes[1] == Approx(units::foot).epsilon(1e-14));
-  CHECK(s.aero.axes[1].nodes[1] == Approx(5 * units::degree).epsilon(1e-14));  // plain angles: degrees
+  REQUIRE(std::get<grid_table_spec>(s.aero).table.axes.size() == 2);
+  CHECK(std::get<grid_table_spec>(s.aero).table.axes[0].name == "dz");
+  CHECK(std::get<grid_table_spec>(s.aero).table.axes[0].nodes[1] == Approx(units::foot).epsilon(1e-14));
+  CHECK(std::get<grid_table_spec>(s.aero).table.axes[1].nodes[1] == Approx(5 * units::degree).epsilon(1e-14));  // plain angles: degrees
   // Rows in the file are in any order; the spec holds them last axis fastest: (dz=1, theta=0) is node 2.
-  CHECK(s.aero.rows[2][2] == 0.05);
-  CHECK(s.aero.rows[3][2] == 0.25);
+  CHECK(std::get<grid_table_spec>(s.aero).table.rows[2][2] == 0.05);
+  CHECK(std::get<grid_table_spec>(s.aero).table.rows[3][2] == 0.25);
   CHECK_NOTHROW(build_case(s));
 
   c["aero"] = {{"model", "none"}};

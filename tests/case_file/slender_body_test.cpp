@@ -94,8 +94,8 @@ invalid_input error_of(const json& c) { return test::thrown_by([&] { load(c); })
 
 TEST_CASE("A slender-body case is valid and builds report 002's model on the grid", "[case_file][slender_body]") {
   const case_spec spec = parsed(slender_case());
-  CHECK(spec.aero.model == aero_kind::slender_body);
-  CHECK(spec.aero.slender_body.flowfield.model == flowfield_kind::grid);
+  REQUIRE(std::holds_alternative<slender_body_spec>(spec.aero));
+  CHECK(std::get<slender_body_spec>(spec.aero).flowfield.model == flowfield_kind::grid);
   REQUIRE(spec.aircraft);
   CHECK(spec.aircraft->surfaces.size() == 2);
   // "NACA 64A010" is the uncambered 64A section, 10 % thick.

@@ -74,8 +74,18 @@ STORESEP_DECL any_ejector<double> build_ejector(const ejector_spec& e);
 
 STORESEP_DECL any_ejector<double> build_ejector_policy(const ejector_spec& e);
 
-/// @throws invalid_input naming "aero.…" (tables, derivatives, reference geometry).
-STORESEP_DECL any_aero_model<double> build_aero(const aero_spec& a, const store_spec& s);
+/// What building an aero model produced: the model, and for the slender body what its
+/// flowfield's setup found (aero_list.hpp descriptors' `build`).
+struct aero_build {
+  any_aero_model<double> aero;
+  std::vector<std::string> warnings{};       ///< e.g. the critical-Mach warning
+  std::optional<double> critical_mach{};     ///< the configuration's estimate (aircraft flowfields)
+  std::string description{};                 ///< how it was built (slender body), empty for the others
+};
+
+/// The case's aero model, by its entry of `aero_list`, at the built flight condition.
+/// @throws invalid_input naming "aero.…" (tables, derivatives, reference geometry, flowfield).
+STORESEP_DECL aero_build build_aero(const case_spec& c, const flight_condition<double>& fc);
 
 STORESEP_DECL constraints::dof_hold<double> build_constraint(const std::optional<constraint_spec>& c);
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "storesep/integrators/concepts.hpp"
+#include "storesep/io/case_file/aero_list.hpp"
 #include "storesep/io/case_file/controller_list.hpp"
 #include "storesep/io/case_file/units_spec.hpp"
 
@@ -222,73 +223,8 @@ struct aircraft_spec {
   bool operator==(const aircraft_spec&) const = default;
 };
 
-/// Where the slender-body model takes the aircraft's perturbation velocity from.
-enum class flowfield_kind { uniform, vortex_lattice, grid };
-
-struct flowfield_spec {
-  flowfield_kind model = flowfield_kind::grid;
-  // grid: node spacing and the box around the store's path (`store_path_box`) [m]
-  double spacing = 0.1;
-  double drop_distance = 1.0, lateral_half_width = 0.3, aft_drift = 0.5, margin = 0.1;
-  // grid refinement: the measured error at the store's load points along the path at most
-  // path_tolerance × V∞, within max_nodes nodes (flowfield_grid.hpp, store_path_samples.hpp)
-  double path_tolerance = 0.01;
-  double max_nodes = 1.5e6;
-  bool operator==(const flowfield_spec&) const = default;
-};
-
-enum class afterbody_kind { none_aft_of_max_area, slender_body_to_base };
-
-/// Report 002's slender-body store loads (`aero/slender_body_aero.hpp`): CA is the one input.
-struct slender_body_spec {
-  double axial_force_coefficient = 0;  ///< CA
-  bool viscous_crossflow = true;
-  std::optional<double> crossflow_eta;  ///< η; absent: Jorgensen's Fig. 4 value
-  bool jorgensen_cos_half_alpha = true;
-  bool buoyancy = true, rotation_terms = true, fin_body_interference = true;
-  int gauss_points_per_segment = 6;
-  afterbody_kind afterbody = afterbody_kind::none_aft_of_max_area;
-  flowfield_spec flowfield{};
-  bool operator==(const slender_body_spec&) const = default;
-};
-
-enum class aero_kind { none, constant, stability_derivatives, coefficient_history, grid_table, slender_body };
-enum class range_policy { clamp, error };
-
-/// CA, CY, CN, Cl, Cm, Cn (report 003 conventions, loads/aero_coefficients.hpp).
-using coefficient_row = std::array<double, 6>;
-inline constexpr std::array<const char*, 6> coefficient_names{"CA", "CY", "CN", "Cl", "Cm", "Cn"};
-
-struct stability_spec {
-  double CA0 = 0, CA_alpha2 = 0, CN0 = 0, CN_alpha = 0, Cm0 = 0, Cm_alpha = 0;  ///< [1/rad, 1/rad²]
-  double CY_beta = 0, Cn_beta = 0, Cl0 = 0, Cl_beta = 0;
-  bool operator==(const stability_spec&) const = default;
-};
-
-struct damping_spec {
-  double Clp = 0, Cmq = 0, Cnr = 0;  ///< [1/rad]
-  bool operator==(const damping_spec&) const = default;
-};
-
-struct grid_axis_spec {
-  std::string name;  ///< dx, dy, dz, psi, theta, phi, alpha, beta, mach (aero/grid_table_aero.hpp)
-  std::vector<double> nodes;  ///< SI (m, rad)
-  bool operator==(const grid_axis_spec&) const = default;
-};
-
-struct aero_spec {
-  aero_kind model = aero_kind::none;
-  coefficient_row constant{};               ///< constant
-  stability_spec stability{};               ///< stability_derivatives
-  std::vector<double> times;                ///< coefficient_history [s]
-  std::vector<coefficient_row> rows;        ///< coefficient_history: one per time; grid: one per node
-  std::vector<grid_axis_spec> axes;         ///< grid_table (nodes last axis fastest in `rows`)
-  bool captive_trajectory = false;          ///< grid_table read in CTS quasi-steady mode
-  range_policy out_of_range = range_policy::error;
-  std::optional<damping_spec> damping;
-  slender_body_spec slender_body{};         ///< slender_body
-  bool operator==(const aero_spec&) const = default;
-};
+// The aero model: `aero_spec` (aero_list.hpp), the spec of one model of io/case_file/aero/,
+// each with its own `serialize` listing.
 
 /// The integrator: a name of `integrator_list.hpp`; a self-controlled one (odeint controlled or
 /// dense output) also has its settings (odeint's tolerances and the first step).

@@ -8,6 +8,7 @@
 /// itself (`to_json`, `controller_json`) is in detail/json.hpp.
 
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 
 #include "storesep/core/config.hpp"
@@ -19,7 +20,9 @@ namespace storesep::io::case_file {
 
 STORESEP_DECL const char* flowfield_model_name(flowfield_kind k);
 
-STORESEP_DECL const char* aero_model_name(aero_kind k);
+/// The summary line's aero part: "grid_table + rate damping (captive-trajectory mode)", from
+/// the model's name and its descriptor's `describe` (aero_list.hpp).
+STORESEP_DECL void describe_aero(std::ostream& out, const aero_spec& s);
 
 STORESEP_DECL const char* ejector_model_name(ejector_kind k);
 

@@ -226,15 +226,14 @@ STORESEP_DECL store_geometry_spec parse_store_geometry(object_reader r);
 /// `aircraft`: {"surfaces": [...], "bodies": [...], "reference_area", "options"}.
 STORESEP_DECL aircraft_spec parse_aircraft(object_reader r);
 
-/// The keys of `aero` for model "slender_body": "CA", "options", "flowfield".
-STORESEP_DECL void parse_slender_body(object_reader& r, slender_body_spec& s);
-
 // ---------------------------------------------------------------------------------------------
 // Writing (write.hpp)
 // ---------------------------------------------------------------------------------------------
 
 /// The JSON of a step controller (case_resolved.json, summary.json).
 STORESEP_DECL nlohmann::json controller_json(const controller_spec& s);
+/// The JSON of an aero model: "model" and its listing (case_resolved.json).
+STORESEP_DECL nlohmann::json aero_json(const aero_spec& s);
 /// The JSON of an integrator: its name, or an object with the odeint tolerances.
 STORESEP_DECL nlohmann::json integrator_json(const integrator_spec& s);
 /// The case as a document `parse_case` reads back to the same `case_spec` (SI, data inline).

@@ -190,58 +190,80 @@ STORESEP_DECL any_ejector<double> build_ejector_policy(const ejector_spec& e) {
 }
 
 namespace detail {
+STORESEP_DECL reference_geometry<double> reference_of(const case_spec& c) {
+  return {c.store.reference_area, c.store.reference_length};
+}
+STORESEP_DECL aero::out_of_range range_of(range_policy p) {
+  return p == range_policy::clamp ? aero::out_of_range::clamp : aero::out_of_range::error;
+}
+/// The rows one after the other (the tables' flat layout).
+STORESEP_DECL std::vector<double> flat(const std::vector<coefficient_row>& rows) {
+  std::vector<double> v;
+  v.reserve(6 * rows.size());
+  for (const coefficient_row& r : rows) v.insert(v.end(), r.begin(), r.end());
+  return v;
+}
 }  // namespace detail
-STORESEP_DECL any_aero_model<double> build_aero(const aero_spec& a, const store_spec& s) {
-  const reference_geometry<double> ref{s.reference_area, s.reference_length};
-  const aero::out_of_range policy = a.out_of_range == range_policy::clamp ? aero::out_of_range::clamp
-                                                                         : aero::out_of_range::error;
-  auto flat = [&] {
-    std::vector<double> v;
-    v.reserve(6 * a.rows.size());
-    for (const coefficient_row& r : a.rows) v.insert(v.end(), r.begin(), r.end());
-    return v;
-  };
-  switch (a.model) {
-    case aero_kind::none: return aero::no_aero<double>{};
-    case aero_kind::slender_body:
-      throw std::logic_error("build_aero: the slender_body model is built by build_slender_body (it needs the whole case)");
-    case aero_kind::constant: {
-      const aero_coefficients<double> c{a.constant[0], a.constant[1], a.constant[2],
-                                        a.constant[3], a.constant[4], a.constant[5]};
-      return detail::with_optional_damping(aero::constant_coefficients<double>(c, ref), a.damping);
-    }
-    case aero_kind::stability_derivatives: {
-      const stability_spec& d = a.stability;
-      aero::static_derivatives<double> sd;
-      sd.CA0 = d.CA0;
-      sd.CA_alpha2 = d.CA_alpha2;
-      sd.CN0 = d.CN0;
-      sd.CN_alpha = d.CN_alpha;
-      sd.Cm0 = d.Cm0;
-      sd.Cm_alpha = d.Cm_alpha;
-      sd.CY_beta = d.CY_beta;
-      sd.Cn_beta = d.Cn_beta;
-      sd.Cl0 = d.Cl0;
-      sd.Cl_beta = d.Cl_beta;
-      return detail::with_optional_damping(aero::static_stability_model<double>(sd, ref, "aero.derivatives"),
-                                           a.damping);
-    }
-    case aero_kind::coefficient_history:
-      return detail::with_optional_damping(aero::coefficient_history<double>(a.times, flat(), ref, policy, "aero"),
-                                           a.damping);
-    case aero_kind::grid_table: {
-      std::vector<aero::table_axis> axes;
-      for (std::size_t d = 0; d < a.axes.size(); ++d)
-        axes.emplace_back(a.axes[d].name, a.axes[d].nodes, policy, "aero.axes[" + std::to_string(d) + "].nodes");
-      aero::grid_table_aero<double> grid(aero::rectilinear_table<6>("aero", std::move(axes), flat()), ref);
-      if (a.captive_trajectory) {
-        const damping_spec d = a.damping.value_or(damping_spec{});
-        return aero::make_captive_trajectory_mode<double>(std::move(grid), {d.Clp, d.Cmq, d.Cnr});
-      }
-      return detail::with_optional_damping(std::move(grid), a.damping);
-    }
+
+STORESEP_DECL aero_build no_aero_model::build(const settings_type&, const case_spec&, const flight_condition<double>&) {
+  return {aero::no_aero<double>{}};
+}
+
+STORESEP_DECL aero_build constant_model::build(const settings_type& s, const case_spec& c, const flight_condition<double>&) {
+  const coefficient_row& k = s.coefficients.values;
+  const aero_coefficients<double> co{k[0], k[1], k[2], k[3], k[4], k[5]};
+  return {detail::with_optional_damping(aero::constant_coefficients<double>(co, detail::reference_of(c)), s.damping)};
+}
+
+STORESEP_DECL aero_build stability_derivatives_model::build(const settings_type& s, const case_spec& c,
+                                                            const flight_condition<double>&) {
+  const stability_spec& d = s.derivatives;
+  aero::static_derivatives<double> sd;
+  sd.CA0 = d.CA0;
+  sd.CA_alpha2 = d.CA_alpha2;
+  sd.CN0 = d.CN0;
+  sd.CN_alpha = d.CN_alpha;
+  sd.Cm0 = d.Cm0;
+  sd.Cm_alpha = d.Cm_alpha;
+  sd.CY_beta = d.CY_beta;
+  sd.Cn_beta = d.Cn_beta;
+  sd.Cl0 = d.Cl0;
+  sd.Cl_beta = d.Cl_beta;
+  return {detail::with_optional_damping(
+      aero::static_stability_model<double>(sd, detail::reference_of(c), "aero.derivatives"), s.damping)};
+}
+
+STORESEP_DECL aero_build coefficient_history_model::build(const settings_type& s, const case_spec& c,
+                                                          const flight_condition<double>&) {
+  return {detail::with_optional_damping(
+      aero::coefficient_history<double>(s.table.times, detail::flat(s.table.rows), detail::reference_of(c),
+                                        detail::range_of(s.out_of_range), "aero"),
+      s.damping)};
+}
+
+STORESEP_DECL aero_build grid_table_model::build(const settings_type& s, const case_spec& c,
+                                                 const flight_condition<double>&) {
+  const aero::out_of_range policy = detail::range_of(s.out_of_range);
+  const std::vector<grid_axis_spec>& a = s.table.axes;
+  std::vector<aero::table_axis> axes;
+  for (std::size_t d = 0; d < a.size(); ++d)
+    axes.emplace_back(a[d].name, a[d].nodes, policy, "aero.axes[" + std::to_string(d) + "].nodes");
+  aero::grid_table_aero<double> grid(aero::rectilinear_table<6>("aero", std::move(axes), detail::flat(s.table.rows)),
+                                     detail::reference_of(c));
+  if (s.captive_trajectory) {
+    const damping_spec d = s.damping.value_or(damping_spec{});
+    return {aero::make_captive_trajectory_mode<double>(std::move(grid), {d.Clp, d.Cmq, d.Cnr})};
   }
-  return aero::no_aero<double>{};
+  return {detail::with_optional_damping(std::move(grid), s.damping)};
+}
+
+STORESEP_DECL aero_build build_aero(const case_spec& c, const flight_condition<double>& fc) {
+  aero_build b;
+  aero_list::for_each([&](auto entry) {
+    using M = typename decltype(entry)::type;
+    if (const auto* m = std::get_if<typename M::settings_type>(&c.aero)) b = M::build(*m, c, fc);
+  });
+  return b;
 }
 
 STORESEP_DECL constraints::dof_hold<double> build_constraint(const std::optional<constraint_spec>& c) {
@@ -312,15 +334,11 @@ STORESEP_DECL case_setup build_case(const case_spec& c) {
   if (c.aircraft) (void)make_aircraft(*c.aircraft);          // the whole configuration
   check_carriage_clearance(c);
   check_starting_clearance(c);
-  if (c.aero.model == aero_kind::slender_body) {
-    slender_body_build b = build_slender_body(c, s.flight);
-    s.aero = std::move(b.aero);
-    s.warnings = std::move(b.warnings);
-    s.aero_description = std::move(b.description);
-    s.critical_mach = b.critical_mach;
-  } else {
-    s.aero = build_aero(c.aero, c.store);
-  }
+  aero_build b = build_aero(c, s.flight);
+  s.aero = std::move(b.aero);
+  s.warnings = std::move(b.warnings);
+  s.aero_description = std::move(b.description);
+  s.critical_mach = b.critical_mach;
   return s;
 }
 

@@ -3,6 +3,7 @@
 // form, compiled once in src/case_file_slender_body.cpp otherwise.
 
 #include "storesep/io/case_file/build_slender_body.hpp"
+#include "storesep/io/case_file/build.hpp"
 
 namespace storesep::io::case_file {
 STORESEP_DECL geometry::body_of_revolution make_profile(const std::vector<profile_segment_spec>& p) {
@@ -142,24 +143,31 @@ STORESEP_DECL std::string fixed_text(double v, int digits) {
 }
 
 }  // namespace detail
+STORESEP_DECL aero_build slender_body_model::build(const settings_type&, const case_spec& c,
+                                                   const flight_condition<double>& fc) {
+  slender_body_build b = build_slender_body(c, fc);
+  return {std::move(b.aero), std::move(b.warnings), b.critical_mach, std::move(b.description)};
+}
+
 STORESEP_DECL std::optional<std::string> critical_mach_warning(double mach, const aero::aircraft::critical_mach_estimate& e) {
   return aero::aircraft::compressibility_warning(e, mach);  // the library's text, also in run_result::warnings
 }
 
 STORESEP_DECL slender_body_build build_slender_body(const case_spec& c, const flight_condition<double>& fc) {
-  const slender_body_spec& s = c.aero.slender_body;
+  const slender_body_spec& s = std::get<slender_body_spec>(c.aero);
+  const slender_body_options_spec& so = s.options;
   geometry::store_geometry g = make_store_geometry(c.store);
   const aero::carriage_placement carriage = make_carriage_placement(c.carriage);
   aero::slender_body_options o;
-  o.gauss_points_per_segment = s.gauss_points_per_segment;
-  o.afterbody = s.afterbody == afterbody_kind::none_aft_of_max_area ? aero::store::afterbody_loading::none_aft_of_max_area
+  o.gauss_points_per_segment = so.gauss_points_per_segment;
+  o.afterbody = so.afterbody == afterbody_kind::none_aft_of_max_area ? aero::store::afterbody_loading::none_aft_of_max_area
                                                                     : aero::store::afterbody_loading::slender_body_to_base;
-  o.buoyancy = s.buoyancy;
-  o.rotation_terms = s.rotation_terms;
-  o.fin_body_interference = s.fin_body_interference;
-  o.viscous.enabled = s.viscous_crossflow;
-  if (s.crossflow_eta) o.viscous.eta = *s.crossflow_eta;
-  o.viscous.jorgensen_cos_half_alpha = s.jorgensen_cos_half_alpha;
+  o.buoyancy = so.buoyancy;
+  o.rotation_terms = so.rotation_terms;
+  o.fin_body_interference = so.fin_body_interference;
+  o.viscous.enabled = so.viscous_crossflow;
+  if (so.crossflow_eta) o.viscous.eta = *so.crossflow_eta;
+  o.viscous.jorgensen_cos_half_alpha = so.jorgensen_cos_half_alpha;
 
   slender_body_build out;
   const auto t0 = std::chrono::steady_clock::now();

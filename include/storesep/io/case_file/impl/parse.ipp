@@ -474,7 +474,10 @@ STORESEP_DECL bool is_coefficient_name(std::string_view n) {
   return false;
 }
 
-STORESEP_DECL void parse_history(object_reader& a, aero_spec& s) {
+}  // namespace detail
+
+STORESEP_DECL void coefficient_history_codec::read(object_reader& a, std::string_view, coefficient_history_table& s) {
+  using namespace detail;
   const bool file = a.has("csv"), inline_t = a.has("t");
   if (file == inline_t)
     throw invalid_input(a.key_path("csv"), file ? "both \"csv\" and inline \"t\"" : "nothing (missing)",
@@ -517,7 +520,8 @@ STORESEP_DECL void parse_history(object_reader& a, aero_spec& s) {
   }
 }
 
-STORESEP_DECL void parse_grid(object_reader& a, aero_spec& s) {
+STORESEP_DECL void grid_table_codec::read(object_reader& a, std::string_view, grid_table_data& s) {
+  using namespace detail;
   const bool file = a.has("csv"), inline_axes = a.has("axes");
   if (file == inline_axes)
     throw invalid_input(a.key_path("csv"), file ? "both \"csv\" and inline \"axes\"" : "nothing (missing)",
@@ -611,64 +615,25 @@ STORESEP_DECL void parse_grid(object_reader& a, aero_spec& s) {
   }
 }
 
+namespace detail {
+/// Default-constructed settings of entry `index` of a list whose variant is `Spec`.
+template <class Spec, std::size_t... I>
+Spec aero_settings_at(std::size_t index, std::index_sequence<I...>) {
+  Spec s;
+  ((index == I ? (void)s.template emplace<I>() : (void)0), ...);
+  return s;
+}
 }  // namespace detail
+
 STORESEP_DECL aero_spec parse_aero(object_reader r) {
   using namespace detail;
-  aero_spec s;
-  s.model = r.choice<aero_kind>(
-      "model",
-      {{"none", aero_kind::none},
-       {"constant", aero_kind::constant},
-       {"stability_derivatives", aero_kind::stability_derivatives},
-       {"coefficient_history", aero_kind::coefficient_history},
-       {"grid_table", aero_kind::grid_table},
-       {"slender_body", aero_kind::slender_body}},
-      std::nullopt);
-  switch (s.model) {
-    case aero_kind::none: break;
-    case aero_kind::slender_body: parse_slender_body(r, s.slender_body); break;
-    case aero_kind::constant: {
-      object_reader c = r.child("coefficients", "an object with CA, CY, CN, Cl, Cm, Cn");
-      for (std::size_t i = 0; i < 6; ++i)
-        s.constant[i] = c.checked(coefficient_names[i], dimension::dimensionless, finite, "a finite coefficient", 0.0);
-      c.finish();
-      break;
-    }
-    case aero_kind::stability_derivatives: {
-      object_reader d = r.child("derivatives", "an object of stability derivatives (CA0, CN_alpha, Cm_alpha, ...)");
-      stability_spec& st = s.stability;
-      st.CA0 = d.checked("CA0", dimension::dimensionless, finite, "a finite number", 0.0);
-      st.CA_alpha2 = d.checked("CA_alpha2", dimension::per_angle_squared, finite, "a finite number [1/rad^2]", 0.0);
-      st.CN0 = d.checked("CN0", dimension::dimensionless, finite, "a finite number", 0.0);
-      st.CN_alpha = d.checked("CN_alpha", dimension::per_angle, finite, "a finite number [1/rad]", 0.0);
-      st.Cm0 = d.checked("Cm0", dimension::dimensionless, finite, "a finite number", 0.0);
-      st.Cm_alpha = d.checked("Cm_alpha", dimension::per_angle, finite, "a finite number [1/rad]", 0.0);
-      st.CY_beta = d.checked("CY_beta", dimension::per_angle, finite, "a finite number [1/rad]", 0.0);
-      st.Cn_beta = d.checked("Cn_beta", dimension::per_angle, finite, "a finite number [1/rad]", 0.0);
-      st.Cl0 = d.checked("Cl0", dimension::dimensionless, finite, "a finite number", 0.0);
-      st.Cl_beta = d.checked("Cl_beta", dimension::per_angle, finite, "a finite number [1/rad]", 0.0);
-      d.finish();
-      break;
-    }
-    case aero_kind::coefficient_history: parse_history(r, s); break;
-    case aero_kind::grid_table:
-      parse_grid(r, s);
-      s.captive_trajectory = r.flag_or("captive_trajectory", false);
-      break;
-  }
-  if (s.model == aero_kind::coefficient_history || s.model == aero_kind::grid_table)
-    s.out_of_range = r.choice<range_policy>("out_of_range", {{"clamp", range_policy::clamp}, {"error", range_policy::error}},
-                                            range_policy::error);
-  if (s.model != aero_kind::none && r.has("damping")) {
-    object_reader d = r.child("damping", "an object with Clp, Cmq, Cnr [1/rad]");
-    damping_spec dmp;
-    dmp.Clp = d.checked("Clp", dimension::per_angle, finite, "a finite damping derivative", 0.0);
-    dmp.Cmq = d.checked("Cmq", dimension::per_angle, finite, "a finite damping derivative", 0.0);
-    dmp.Cnr = d.checked("Cnr", dimension::per_angle, finite, "a finite damping derivative", 0.0);
-    d.finish();
-    s.damping = dmp;
-  }
-  r.finish("for this aero model");
+  std::string names;
+  for (std::string_view n : aero_list::names) append_quoted(names, n);
+  const json& m = r.required("model", "one of " + names);
+  const std::size_t index = m.is_string() ? aero_list::index_of(m.get<std::string>()) : aero_list::size;
+  if (index == aero_list::size) throw invalid_input(r.key_path("model"), type_name(m), "one of " + names);
+  aero_spec s = aero_settings_at<aero_spec>(index, std::make_index_sequence<aero_list::size>{});
+  std::visit([&](auto& settings) { read_settings(r, settings, "for this aero model"); }, s);
   return s;
 }
 
@@ -941,32 +906,41 @@ STORESEP_DECL case_spec parse_case(const json& doc, const std::filesystem::path&
                           : std::string("nothing (missing)"),
                         "a step controller that goes with the integrator: " + why,
                         compatible_alternatives(i, k));
-  if (c.aero.captive_trajectory && !c.aero.damping)
+  // What the aero model needs of the rest of the case (its descriptor's `check`).
+  aero_list::for_each([&](auto entry) {
+    using M = typename decltype(entry)::type;
+    if constexpr (requires { M::check(std::declval<const typename M::settings_type&>(), c); })
+      if (const auto* m = std::get_if<typename M::settings_type>(&c.aero)) M::check(*m, c);
+  });
+  return c;
+}
+
+STORESEP_DECL void grid_table_model::check(const settings_type& s, const case_spec&) {
+  if (s.captive_trajectory && !s.damping)
     throw invalid_input("aero.damping", "nothing (missing)",
                         "the damping derivatives Clp, Cmq, Cnr of the captive-trajectory mode",
                         "give zeros for a CTS run without damping");
-  if (c.aero.model == aero_kind::slender_body) {
-    const slender_body_spec& sb = c.aero.slender_body;
-    if (!c.store.geometry)
-      throw invalid_input("store.geometry", "nothing (missing)",
-                          "the store's body and fins {\"body\", \"fins\"} (aero model \"slender_body\" needs them)");
-    if (c.aero.damping && sb.rotation_terms)
-      throw invalid_input("aero.damping", "rate damping derivatives with aero model \"slender_body\"",
-                          "no \"damping\": the slender-body model's rotation terms already give the damping "
-                          "(report 002), it would be counted twice",
-                          "set aero.options.rotation_terms to false to use handbook derivatives instead");
-    if (sb.flowfield.model != flowfield_kind::uniform) {
-      const std::string why = std::string("aero.flowfield.model \"") +
-                              (sb.flowfield.model == flowfield_kind::grid ? "grid" : "vortex_lattice") + "\" needs it";
-      if (!c.aircraft)
-        throw invalid_input("aircraft", "nothing (missing)", "the aircraft configuration {\"surfaces\", ...} (" + why + ")",
-                            "or use aero.flowfield.model \"uniform\" for the freestream alone");
-      if (!c.carriage.cg_A)
-        throw invalid_input("carriage.cg_A", "nothing (missing)",
-                            "the store CG at carriage [x, y, z] in aircraft axes (" + why + ")");
-    }
+}
+
+STORESEP_DECL void slender_body_model::check(const settings_type& sb, const case_spec& c) {
+  if (!c.store.geometry)
+    throw invalid_input("store.geometry", "nothing (missing)",
+                        "the store's body and fins {\"body\", \"fins\"} (aero model \"slender_body\" needs them)");
+  if (sb.damping && sb.options.rotation_terms)
+    throw invalid_input("aero.damping", "rate damping derivatives with aero model \"slender_body\"",
+                        "no \"damping\": the slender-body model's rotation terms already give the damping "
+                        "(report 002), it would be counted twice",
+                        "set aero.options.rotation_terms to false to use handbook derivatives instead");
+  if (sb.flowfield.model != flowfield_kind::uniform) {
+    const std::string why = std::string("aero.flowfield.model \"") +
+                            (sb.flowfield.model == flowfield_kind::grid ? "grid" : "vortex_lattice") + "\" needs it";
+    if (!c.aircraft)
+      throw invalid_input("aircraft", "nothing (missing)", "the aircraft configuration {\"surfaces\", ...} (" + why + ")",
+                          "or use aero.flowfield.model \"uniform\" for the freestream alone");
+    if (!c.carriage.cg_A)
+      throw invalid_input("carriage.cg_A", "nothing (missing)",
+                          "the store CG at carriage [x, y, z] in aircraft axes (" + why + ")");
   }
-  return c;
 }
 
 namespace detail {

@@ -3,15 +3,16 @@
 // included by parse.hpp in the header-only form, compiled once in src/case_file_parse.cpp otherwise.
 //
 // Reading the sections of report 002's engineering method from a case file: the store's
-// geometry (`store.geometry`), the parent aircraft (`aircraft`), and the `slender_body` aero
-// model with its flowfield (`aero.flowfield`). Same rules as `parse.hpp`: every field is
+// geometry (`store.geometry`), the parent aircraft (`aircraft`), and the codecs of the
+// `slender_body` aero model's listing (io/case_file/aero/slender_body.hpp: its flowfield
+// `aero.flowfield` and quadrature order). Same rules as `parse.hpp`: every field is
 // checked where it is read, the first bad one throws `invalid_input` with its key path
 // ("store.geometry.fins[0].count", "aircraft.surfaces[0].sections[1].chord"), unknown keys are
 // errors. Geometric consistency that needs the whole configuration (fins on the body, pylon
 // roots on wing panel edges, the store clear of the pylon at carriage) is checked by
 // `build_slender_body.hpp` before anything runs.
 //
-// (Declared in detail/json.hpp: they take the JSON reader `object_reader`.)
+// (Declared in detail/json.hpp and aero/slender_body.hpp: they take the JSON reader `object_reader`.)
 
 #include <cctype>
 #include <cmath>
@@ -19,6 +20,7 @@
 #include <string>
 
 #include "storesep/io/case_file/detail/json.hpp"
+#include "storesep/io/case_file/detail/schema_archives.hpp"
 #include "storesep/io/case_file/parse.hpp"
 
 namespace storesep::io::case_file {
@@ -284,54 +286,24 @@ STORESEP_DECL aircraft_spec parse_aircraft(object_reader r) {
   return a;
 }
 
-STORESEP_DECL void parse_slender_body(object_reader& r, slender_body_spec& s) {
-  using namespace detail;
-  s.axial_force_coefficient = r.checked("CA", dimension::dimensionless, finite,
-                                        "the axial-force coefficient CA (report 002's one aerodynamic input), finite");
-  if (r.has("options")) {
-    object_reader o = r.child("options", "an object of slender-body options");
-    s.viscous_crossflow = o.flag_or("viscous_crossflow", s.viscous_crossflow);
-    if (o.has("crossflow_eta"))
-      s.crossflow_eta = o.checked("crossflow_eta", dimension::dimensionless,
-                                  [](double v) { return std::isfinite(v) && v > 0.0 && v <= 1.0; }, "0 < eta <= 1");
-    s.jorgensen_cos_half_alpha = o.flag_or("jorgensen_cos_half_alpha", s.jorgensen_cos_half_alpha);
-    s.buoyancy = o.flag_or("buoyancy", s.buoyancy);
-    s.rotation_terms = o.flag_or("rotation_terms", s.rotation_terms);
-    s.fin_body_interference = o.flag_or("fin_body_interference", s.fin_body_interference);
-    s.gauss_points_per_segment = whole_number(o, "gauss_points_per_segment", 1, 16, "quadrature nodes per profile segment",
-                                              s.gauss_points_per_segment);
-    s.afterbody = o.choice<afterbody_kind>("afterbody", {{"none_aft_of_max_area", afterbody_kind::none_aft_of_max_area},
-                                                         {"slender_body_to_base", afterbody_kind::slender_body_to_base}},
-                                           afterbody_kind::none_aft_of_max_area);
-    o.finish();
+STORESEP_DECL void gauss_points_codec::read(object_reader& r, std::string_view key, int& v) {
+  v = detail::whole_number(r, key, 1, 16, "quadrature nodes per profile segment", v);
+}
+
+STORESEP_DECL void flowfield_codec::read(object_reader& r, std::string_view key, flowfield_spec& v) {
+  if (!r.has(key)) {
+    r.optional(key);
+    return;
   }
-  if (r.has("flowfield")) {
-    object_reader f = r.child("flowfield", "an object {\"model\": \"uniform\" | \"vortex_lattice\" | \"grid\", ...}");
-    flowfield_spec& ff = s.flowfield;
-    ff.model = f.choice<flowfield_kind>("model", {{"uniform", flowfield_kind::uniform},
-                                                  {"vortex_lattice", flowfield_kind::vortex_lattice},
-                                                  {"grid", flowfield_kind::grid}},
-                                        flowfield_kind::grid,
-                                        "uniform: freestream only; vortex_lattice: the aircraft's flowfield evaluated "
-                                        "directly; grid: the same precomputed around the store's path");
-    if (ff.model == flowfield_kind::grid) {
-      ff.spacing = f.checked("spacing", dimension::length, positive, "a grid node spacing > 0", ff.spacing);
-      ff.drop_distance = f.checked("drop_distance", dimension::length, positive, "a drop distance > 0", ff.drop_distance);
-      ff.lateral_half_width = f.checked("lateral_half_width", dimension::length, non_negative, "a half-width >= 0",
-                                        ff.lateral_half_width);
-      ff.aft_drift = f.checked("aft_drift", dimension::length, non_negative, "an aft drift >= 0", ff.aft_drift);
-      ff.margin = f.checked("margin", dimension::length, non_negative, "a margin >= 0", ff.margin);
-      ff.path_tolerance = f.checked("path_tolerance", dimension::dimensionless,
-                                    [](double v) { return std::isfinite(v) && v >= 1e-5 && v <= 0.5; },
-                                    "the grid's largest allowed error at the store's load points along the path, "
-                                    "as a fraction of V (e.g. 0.01 = 1 %), in [1e-5, 0.5]",
-                                    ff.path_tolerance);
-      ff.max_nodes = f.checked("max_nodes", dimension::dimensionless,
-                               [](double v) { return std::isfinite(v) && v >= 8 && v <= 2e7 && std::floor(v) == v; },
-                               "a whole node budget for the grid's refinement, 8 to 2e7", ff.max_nodes);
-    }
-    f.finish("for this flowfield model");
-  }
+  object_reader f = r.child(key, "an object {\"model\": \"uniform\" | \"vortex_lattice\" | \"grid\", ...}");
+  // The model first, for the message that says what each one means; the listing reads it again.
+  v.model = f.choice<flowfield_kind>("model", {{"uniform", flowfield_kind::uniform},
+                                               {"vortex_lattice", flowfield_kind::vortex_lattice},
+                                               {"grid", flowfield_kind::grid}},
+                                     v.model,
+                                     "uniform: freestream only; vortex_lattice: the aircraft's flowfield evaluated "
+                                     "directly; grid: the same precomputed around the store's path");
+  detail::read_settings(f, v, "for this flowfield model");
 }
 
 }  // namespace storesep::io::case_file

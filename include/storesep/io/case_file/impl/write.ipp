@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <ostream>
+#include <utility>
 #include <variant>
 
 #include "storesep/io/case_file/detail/json.hpp"
@@ -144,44 +146,30 @@ STORESEP_DECL const char* flowfield_name(flowfield_kind k) {
   return "grid";
 }
 
-STORESEP_DECL void write_slender_body(const slender_body_spec& s, json_t& aero) {
-  aero["CA"] = s.axial_force_coefficient;
-  json_t o{{"viscous_crossflow", s.viscous_crossflow},
-           {"jorgensen_cos_half_alpha", s.jorgensen_cos_half_alpha},
-           {"buoyancy", s.buoyancy},
-           {"rotation_terms", s.rotation_terms},
-           {"fin_body_interference", s.fin_body_interference},
-           {"gauss_points_per_segment", s.gauss_points_per_segment},
-           {"afterbody", s.afterbody == afterbody_kind::none_aft_of_max_area ? "none_aft_of_max_area"
-                                                                            : "slender_body_to_base"}};
-  if (s.crossflow_eta) o["crossflow_eta"] = *s.crossflow_eta;
-  aero["options"] = o;
-  json_t f{{"model", flowfield_name(s.flowfield.model)}};
-  if (s.flowfield.model == flowfield_kind::grid) {
-    f["spacing"] = s.flowfield.spacing;
-    f["drop_distance"] = s.flowfield.drop_distance;
-    f["lateral_half_width"] = s.flowfield.lateral_half_width;
-    f["aft_drift"] = s.flowfield.aft_drift;
-    f["margin"] = s.flowfield.margin;
-    f["path_tolerance"] = s.flowfield.path_tolerance;
-    f["max_nodes"] = s.flowfield.max_nodes;
-  }
-  aero["flowfield"] = f;
-}
-
 }  // namespace detail
 STORESEP_DECL const char* flowfield_model_name(flowfield_kind k) { return detail::flowfield_name(k); }
 
-STORESEP_DECL const char* aero_model_name(aero_kind k) {
-  switch (k) {
-    case aero_kind::none: return "none";
-    case aero_kind::constant: return "constant";
-    case aero_kind::stability_derivatives: return "stability_derivatives";
-    case aero_kind::coefficient_history: return "coefficient_history";
-    case aero_kind::grid_table: return "grid_table";
-    case aero_kind::slender_body: return "slender_body";
-  }
-  return "none";
+STORESEP_DECL nlohmann::json aero_json(const aero_spec& s) {
+  nlohmann::json a = std::visit([](const auto& m) { return detail::schema_writer::written(m); }, s);
+  a["model"] = std::string(aero_model_name(s));
+  return a;
+}
+
+STORESEP_DECL void grid_table_model::describe(std::ostream& out, const settings_type& s) {
+  out << (s.captive_trajectory ? " (captive-trajectory mode)" : "");
+}
+
+STORESEP_DECL void slender_body_model::describe(std::ostream& out, const settings_type& s) {
+  out << ", CA " << s.axial_force_coefficient << " (the one aerodynamic input, report 002)";
+}
+
+STORESEP_DECL void describe_aero(std::ostream& out, const aero_spec& s) {
+  out << aero_model_name(s) << (aero_damping(s) ? " + rate damping" : "");
+  aero_list::for_each([&](auto entry) {
+    using M = typename decltype(entry)::type;
+    if constexpr (requires { M::describe(out, std::declval<const typename M::settings_type&>()); })
+      if (const auto* m = std::get_if<typename M::settings_type>(&s)) M::describe(out, *m);
+  });
 }
 
 STORESEP_DECL const char* ejector_model_name(ejector_kind k) { return detail::ejector_name(k); }
@@ -313,55 +301,7 @@ STORESEP_DECL nlohmann::json to_json(const case_spec& c) {
   }
   j["ejector"] = ej;
 
-  json_t aero;
-  aero["model"] = aero_model_name(c.aero.model);
-  switch (c.aero.model) {
-    case aero_kind::none: break;
-    case aero_kind::slender_body: detail::write_slender_body(c.aero.slender_body, aero); break;
-    case aero_kind::constant: {
-      json_t k;
-      for (std::size_t i = 0; i < 6; ++i) k[coefficient_names[i]] = c.aero.constant[i];
-      aero["coefficients"] = k;
-      break;
-    }
-    case aero_kind::stability_derivatives: {
-      const stability_spec& d = c.aero.stability;
-      aero["derivatives"] = json_t{{"CA0", d.CA0},         {"CA_alpha2", d.CA_alpha2}, {"CN0", d.CN0},
-                                   {"CN_alpha", d.CN_alpha}, {"Cm0", d.Cm0},           {"Cm_alpha", d.Cm_alpha},
-                                   {"CY_beta", d.CY_beta}, {"Cn_beta", d.Cn_beta},     {"Cl0", d.Cl0},
-                                   {"Cl_beta", d.Cl_beta}};
-      break;
-    }
-    case aero_kind::coefficient_history: {
-      aero["t"] = c.aero.times;
-      for (std::size_t i = 0; i < 6; ++i) {
-        json_t col = json_t::array();
-        for (const coefficient_row& r : c.aero.rows) col.push_back(r[i]);
-        aero[coefficient_names[i]] = col;
-      }
-      break;
-    }
-    case aero_kind::grid_table: {
-      json_t axes = json_t::array();
-      for (const grid_axis_spec& a : c.aero.axes) {
-        const bool angle = a.name != "dx" && a.name != "dy" && a.name != "dz" && a.name != "mach";
-        json_t ax{{"name", a.name}, {"nodes", a.nodes}};
-        if (angle) ax["unit"] = "rad";
-        axes.push_back(ax);
-      }
-      aero["axes"] = axes;
-      json_t values = json_t::array();
-      for (const coefficient_row& r : c.aero.rows) values.push_back(json_t::array({r[0], r[1], r[2], r[3], r[4], r[5]}));
-      aero["values"] = values;
-      aero["captive_trajectory"] = c.aero.captive_trajectory;
-      break;
-    }
-  }
-  if (c.aero.model == aero_kind::coefficient_history || c.aero.model == aero_kind::grid_table)
-    aero["out_of_range"] = c.aero.out_of_range == range_policy::clamp ? "clamp" : "error";
-  if (c.aero.model != aero_kind::none && c.aero.damping)
-    aero["damping"] = json_t{{"Clp", c.aero.damping->Clp}, {"Cmq", c.aero.damping->Cmq}, {"Cnr", c.aero.damping->Cnr}};
-  j["aero"] = aero;
+  j["aero"] = aero_json(c.aero);
   if (c.aircraft) j["aircraft"] = detail::aircraft_json(*c.aircraft);
 
   j["integrator"] = integrator_json(c.integrator);

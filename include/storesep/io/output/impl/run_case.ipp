@@ -56,15 +56,13 @@ STORESEP_DECL void describe_case(const case_file::loaded_case& lc, const output_
       out << ", stroke " << fixed(p.stroke / u.length, 3) << " " << u.length_name << ";";
     }
   }
-  out << "\n  aero:       " << case_file::aero_model_name(c.aero.model) << (c.aero.damping ? " + rate damping" : "")
-      << (c.aero.captive_trajectory ? " (captive-trajectory mode)" : "");
-  if (c.aero.model == case_file::aero_kind::slender_body)
-    out << ", CA " << c.aero.slender_body.axial_force_coefficient << " (the one aerodynamic input, report 002)";
+  out << "\n  aero:       ";
+  case_file::describe_aero(out, c.aero);
   out << "\n";
   if (!s.aero_description.empty()) out << "              " << s.aero_description << "\n";
   if (s.critical_mach)
     out << "              estimated critical Mach of the configuration " << fixed(*s.critical_mach, 3) << "\n";
-  if (c.aero.model == case_file::aero_kind::none) out << "  *** NOTE: " << no_aero_notice() << "\n";
+  if (case_file::without_aero(c.aero)) out << "  *** NOTE: " << no_aero_notice() << "\n";
   out << "  integrator: " << case_file::integrator_summary(c.integrator) << "; step controller: "
       << (c.step_controller ? case_file::controller_summary(*c.step_controller) : std::string("none (self-controlled integrator)"))
       << "; end time " << c.termination.end_time << " s";
@@ -225,8 +223,8 @@ STORESEP_DECL int run_case(const run_request& req, const case_file::policy_regis
   sum.case_name = spec.name;
   sum.case_file = req.case_file.string();
   sum.description = spec.description;
-  sum.aero_model = case_file::aero_model_name(spec.aero.model);
-  if (spec.aero.model == case_file::aero_kind::none) sum.notice = no_aero_notice();
+  sum.aero_model = std::string(case_file::aero_model_name(spec.aero));
+  if (case_file::without_aero(spec.aero)) sum.notice = no_aero_notice();
   sum.warnings = loaded->setup.warnings;
   sum.critical_mach = loaded->setup.critical_mach;
   sum.aero_description = loaded->setup.aero_description;
@@ -318,7 +316,7 @@ STORESEP_DECL int run_case(const run_request& req, const case_file::policy_regis
     out << ":\n";
     detail::print_state(*sum.final_state, u, out);
   }
-  if (spec.aero.model == case_file::aero_kind::none) out << "  (no aerodynamic loads: see the note above)\n";
+  if (case_file::without_aero(spec.aero)) out << "  (no aerodynamic loads: see the note above)\n";
   for (const std::string& w : sum.warnings) out << "  WARNING: " << comment_safe(w) << "\n";
   out << "wrote " << (dir / "trajectory.csv").string() << ", loads.csv, summary.json, case_resolved.json"
       << (code != ok ? " (PARTIAL: " + sum.status + ")" : std::string()) << "\n";
