@@ -39,7 +39,7 @@ constexpr double end_time = test::full_or_coarse(0.4, 0.1);
 /// 60,320 nodes against 267,546 and a quarter of the set-up time (Release: 0.63 s against 2.7 s).
 void coarse_grid_under_sanitizers(case_file::case_spec& c) {
   if (!test::coarse_under_sanitizers) return;
-  case_file::flowfield_spec& f = c.aero.slender_body.flowfield;
+  case_file::flowfield_spec& f = std::get<case_file::slender_body_spec>(c.aero).flowfield;
   f.spacing = 0.2;
   f.drop_distance = 0.5;
   f.path_tolerance = 0.03;
@@ -71,13 +71,13 @@ TEST_CASE("The flagship trajectory through the refined flowfield grid matches di
   // Under the sanitizers the same bounds hold over 0.1 s on the coarse grid (3 % of V,
   // coarse_grid_under_sanitizers; Release at these settings: 0.007 deg and 0.02 mm).
   const end_state direct = run_flagship([](case_file::case_spec& c) {
-    c.aero.slender_body.flowfield.model = case_file::flowfield_kind::vortex_lattice;
+    std::get<case_file::slender_body_spec>(c.aero).flowfield.model = case_file::flowfield_kind::vortex_lattice;
   });
   const end_state grid = run_flagship([](case_file::case_spec& c) { coarse_grid_under_sanitizers(c); });
   // The uniform 0.1 m grid of before (a tolerance it meets without refinement), for the printed
   // comparison only: not built under the sanitizers (a third grid; the refined one covers its code).
   const end_state uniform = test::coarse_under_sanitizers ? direct : run_flagship([](case_file::case_spec& c) {
-    c.aero.slender_body.flowfield.path_tolerance = 0.5;
+    std::get<case_file::slender_body_spec>(c.aero).flowfield.path_tolerance = 0.5;
   });
   auto report = [&](const char* name, const end_state& e) {
     std::cout << name << ": x y z " << e.p_m.transpose() << " m, psi theta phi " << e.attitude_deg.psi << " "
@@ -109,7 +109,7 @@ TEST_CASE("The flagship's trajectory responds to CA as the axial force's impulse
   // body axis, which stays within 10 deg of the flight direction: cos ≥ 0.985; the aircraft's
   // perturbation of the local dynamic pressure is a few %): within 5 % of that.
   const case_file::case_spec base = case_file::parse_case_file(flagship);
-  const double CA = base.aero.slender_body.axial_force_coefficient;
+  const double CA = std::get<case_file::slender_body_spec>(base.aero).axial_force_coefficient;
   const double q = 0.5 * base.flight.density * base.flight.airspeed * base.flight.airspeed;
   const double S = base.store.reference_area, m = base.store.mass, t = end_time;
   std::vector<std::pair<double, end_state>> runs;
@@ -121,10 +121,10 @@ TEST_CASE("The flagship's trajectory responds to CA as the axial force's impulse
     // set-up evaluates the field directly at the load points of 1200 path poses
     // (build_slender_body.hpp path_poses), 3x the 0.1 s trajectory's own evaluations.
     runs.emplace_back(ca, run_flagship([ca](case_file::case_spec& c) {
-                        c.aero.slender_body.axial_force_coefficient = ca;
-                        c.aero.slender_body.flowfield.path_tolerance = 0.5;
+                        std::get<case_file::slender_body_spec>(c.aero).axial_force_coefficient = ca;
+                        std::get<case_file::slender_body_spec>(c.aero).flowfield.path_tolerance = 0.5;
                         if (test::coarse_under_sanitizers)
-                          c.aero.slender_body.flowfield.model = case_file::flowfield_kind::vortex_lattice;
+                          std::get<case_file::slender_body_spec>(c.aero).flowfield.model = case_file::flowfield_kind::vortex_lattice;
                       }));
     const end_state& e = runs.back().second;
     std::cout << "CA " << ca << ": x " << e.p_m.x() << " m, z " << e.p_m.z() << " m, theta " << e.attitude_deg.theta
