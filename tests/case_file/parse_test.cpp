@@ -40,12 +40,12 @@ TEST_CASE("The flagship case reads report 003 Table 1 and D.5 as report 001 Tabl
   CHECK_THAT(c.spec.store.Ixx, WithinRel(27.12, 1e-3));
   CHECK_THAT(c.spec.store.Iyy, WithinRel(488.1, 1e-3));
   CHECK_THAT(c.spec.store.Izz, WithinRel(488.1, 1e-3));
-  REQUIRE(c.spec.ejector.pistons.size() == 2);
-  CHECK_THAT(c.spec.ejector.pistons[0].station, WithinAbs(1.24, 0.01));
-  CHECK_THAT(c.spec.ejector.pistons[1].station, WithinAbs(1.75, 0.01));
-  CHECK_THAT(c.spec.ejector.pistons[0].force, WithinRel(10675.7, 1e-5));
-  CHECK_THAT(c.spec.ejector.pistons[1].force, WithinRel(42702.9, 1e-5));
-  CHECK_THAT(c.spec.ejector.pistons[0].stroke, WithinAbs(0.1, 0.001));
+  REQUIRE(std::get<pistons_spec>(c.spec.ejector).pistons.size() == 2);
+  CHECK_THAT(std::get<pistons_spec>(c.spec.ejector).pistons[0].station, WithinAbs(1.24, 0.01));
+  CHECK_THAT(std::get<pistons_spec>(c.spec.ejector).pistons[1].station, WithinAbs(1.75, 0.01));
+  CHECK_THAT(std::get<pistons_spec>(c.spec.ejector).pistons[0].force, WithinRel(10675.7, 1e-5));
+  CHECK_THAT(std::get<pistons_spec>(c.spec.ejector).pistons[1].force, WithinRel(42702.9, 1e-5));
+  CHECK_THAT(std::get<pistons_spec>(c.spec.ejector).pistons[0].stroke, WithinAbs(0.1, 0.001));
   // Report 003 D.5 in SI: rho 0.0010292 slug/ft^3, V 961.3 ft/s, M 0.95, g 32.174 ft/s^2.
   CHECK_THAT(c.setup.flight.density, WithinRel(0.0010292 * units::slug_per_foot3, 1e-14));
   CHECK_THAT(c.setup.flight.airspeed, WithinRel(961.3 * units::foot, 1e-14));
@@ -84,10 +84,10 @@ TEST_CASE("Plain numbers follow the file's unit system, angles are degrees, expl
   CHECK_THAT(s.flight.angle_of_attack, WithinRel(2.5 * units::degree, 1e-14));
   CHECK_THAT(s.flight.sideslip, WithinRel(0.01, 1e-14));
   CHECK(s.flight.input == freestream_input::altitude_mach);
-  CHECK_THAT(s.ejector.pistons[0].station, WithinRel(1.2375, 1e-14));
-  CHECK_THAT(s.ejector.pistons[0].force, WithinRel(2400 * units::pound_force, 1e-14));
+  CHECK_THAT(std::get<pistons_spec>(s.ejector).pistons[0].station, WithinRel(1.2375, 1e-14));
+  CHECK_THAT(std::get<pistons_spec>(s.ejector).pistons[0].force, WithinRel(2400 * units::pound_force, 1e-14));
   // ft-slug-lbf piston 1 kept its imperial numbers? No: the file is SI now, so 5.73 means metres.
-  CHECK_THAT(s.ejector.pistons[1].station, WithinRel(5.73, 1e-14));
+  CHECK_THAT(std::get<pistons_spec>(s.ejector).pistons[1].station, WithinRel(5.73, 1e-14));
 }
 
 TEST_CASE("CSV data next to the case is read with the units of its header and of its '# units:' line",
@@ -125,17 +125,18 @@ TEST_CASE("CSV data next to the case is read with the units of its header and of
   c["ejector"]["pistons"][0].erase("force");
   c["ejector"]["pistons"][0]["force_curve"] = {{"argument", "stroke"}, {"csv", "curve.csv"}};
   s = parse_case(c, dir.path(), "t");
-  REQUIRE(s.ejector.pistons[0].curve.size() == 2);
-  CHECK(s.ejector.pistons[0].curve[1][0] == Approx(0.33 * units::foot).epsilon(1e-14));
-  CHECK(s.ejector.pistons[0].curve[1][1] == Approx(1800 * units::pound_force).epsilon(1e-14));
+  REQUIRE(std::get<pistons_spec>(s.ejector).pistons[0].curve.size() == 2);
+  CHECK(std::get<pistons_spec>(s.ejector).pistons[0].curve[1][0] == Approx(0.33 * units::foot).epsilon(1e-14));
+  CHECK(std::get<pistons_spec>(s.ejector).pistons[0].curve[1][1] == Approx(1800 * units::pound_force).epsilon(1e-14));
   CHECK_NOTHROW(build_case(s));
 
   c = test::valid_case();
   c["ejector"] = {{"model", "prescribed_motion"}, {"csv", "motion.csv"}};
   s = parse_case(c, dir.path(), "t");
-  REQUIRE(s.ejector.table.size() == 3);
-  CHECK(s.ejector.table[2].z == 0.04);                                            // [m] by its header
-  CHECK(s.ejector.table[2].theta == Approx(1.0 * units::degree).epsilon(1e-14));  // degrees
+  const std::vector<prescribed_row>& table = std::get<prescribed_motion_spec>(s.ejector).table;
+  REQUIRE(table.size() == 3);
+  CHECK(table[2].z == 0.04);                                            // [m] by its header
+  CHECK(table[2].theta == Approx(1.0 * units::degree).epsilon(1e-14));  // degrees
   CHECK_NOTHROW(build_case(s));
 }
 

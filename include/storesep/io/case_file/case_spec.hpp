@@ -17,6 +17,7 @@
 
 #include "storesep/integrators/concepts.hpp"
 #include "storesep/io/case_file/controller_list.hpp"
+#include "storesep/io/case_file/ejector_list.hpp"
 #include "storesep/io/case_file/units_spec.hpp"
 
 namespace storesep::io::case_file {
@@ -106,49 +107,8 @@ struct flight_spec {
   bool operator==(const flight_spec&) const = default;
 };
 
-enum class ejector_kind { none, initial_separation, pistons, imposed_stroke, prescribed_motion };
-enum class curve_argument_kind { stroke, time };
-enum class stroke_measure_kind { pylon_z, piston_axis };
-enum class velocity_estimate_kind { second_order, report_003_one_sided };
-
-struct piston_spec {
-  std::string name;
-  double station = 0;            ///< point of application aft of the nose [m]
-  double height_above_axis = 0;  ///< above the store axis [m] (body z = −height)
-  double lateral = 0;            ///< to starboard of the axis [m] (body y)
-  triple direction_B{0, 0, 1};   ///< line of action in body axes (any length, not zero)
-  bool constant_force = true;
-  double force = 0;  ///< [N] when `constant_force`
-  curve_argument_kind curve_argument = curve_argument_kind::stroke;
-  std::vector<std::array<double, 2>> curve;  ///< (stroke [m] or time [s], force [N])
-  double stroke = 0;                         ///< [m]
-  stroke_measure_kind measure = stroke_measure_kind::pylon_z;
-  bool operator==(const piston_spec&) const = default;
-};
-
-struct prescribed_row {
-  double t = 0;                ///< [s]
-  double x = 0, y = 0, z = 0;  ///< CG in Flight axes from carriage [m]
-  double psi = 0, theta = 0, phi = 0;  ///< [rad]
-  bool operator==(const prescribed_row&) const = default;
-};
-
-struct ejector_spec {
-  ejector_kind model = ejector_kind::none;
-  // initial_separation (Pylon axes)
-  triple offset{0, 0, 0};            ///< [m]
-  triple velocity{0, 0, 0};          ///< [m/s]
-  triple angular_velocity{0, 0, 0};  ///< body rates added at release [rad/s]
-  // pistons
-  std::vector<piston_spec> pistons;
-  // imposed_stroke
-  double stroke = 0;           ///< [m]
-  double stroke_velocity = 0;  ///< [m/s]
-  // prescribed_motion
-  std::vector<prescribed_row> table;
-  velocity_estimate_kind estimate = velocity_estimate_kind::second_order;
-  bool operator==(const ejector_spec&) const = default;
-};
+// The ejector: `ejector_spec` (ejector_list.hpp), the spec of one ejector model, each with its
+// own `serialize` listing (io/case_file/ejectors/).
 
 // ---------------------------------------------------------------------------------------------
 // The parent aircraft (report 002: vortex-lattice wing and pylon, source-distribution bodies)

@@ -21,8 +21,6 @@ STORESEP_DECL const char* flowfield_model_name(flowfield_kind k);
 
 STORESEP_DECL const char* aero_model_name(aero_kind k);
 
-STORESEP_DECL const char* ejector_model_name(ejector_kind k);
-
 /// One line for summaries: "fixed (dt 0.0001 s)", from the controller's settings listing.
 STORESEP_DECL std::string controller_summary(const controller_spec& s);
 /// The integrator's name, with its settings when it is self-controlled.

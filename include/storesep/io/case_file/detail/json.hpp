@@ -235,6 +235,8 @@ STORESEP_DECL void parse_slender_body(object_reader& r, slender_body_spec& s);
 
 /// The JSON of a step controller (case_resolved.json, summary.json).
 STORESEP_DECL nlohmann::json controller_json(const controller_spec& s);
+/// The JSON of an ejector: its "model" and its spec's keys (inline data, SI).
+STORESEP_DECL nlohmann::json ejector_json(const ejector_spec& s);
 /// The JSON of an integrator: its name, or an object with the odeint tolerances.
 STORESEP_DECL nlohmann::json integrator_json(const integrator_spec& s);
 /// The case as a document `parse_case` reads back to the same `case_spec` (SI, data inline).

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string_view>
 #include <utility>
+#include <variant>
 
 #include "storesep/aero/captive_trajectory_mode.hpp"
 #include "storesep/aero/coefficient_history.hpp"
@@ -143,50 +144,63 @@ STORESEP_DECL any_ejector<double> build_ejector(const ejector_spec& e) {
   }
 }
 
-STORESEP_DECL any_ejector<double> build_ejector_policy(const ejector_spec& e) {
+STORESEP_DECL any_ejector<double> no_ejector_model::build(const no_ejector_spec&) {
+  return ejectors::no_ejector<double>{};
+}
+
+STORESEP_DECL any_ejector<double> initial_separation_model::build(const initial_separation_spec& e) {
+  return ejectors::initial_separation<double>(detail::vec(e.offset), detail::vec(e.velocity),
+                                              detail::vec(e.angular_velocity));
+}
+
+STORESEP_DECL any_ejector<double> pistons_model::build(const pistons_spec& e) {
   using namespace ejectors;
-  switch (e.model) {
-    case ejector_kind::none: return no_ejector<double>{};
-    case ejector_kind::initial_separation:
-      return initial_separation<double>(detail::vec(e.offset), detail::vec(e.velocity),
-                                        detail::vec(e.angular_velocity));
-    case ejector_kind::pistons: {
-      std::vector<piston<double>> ps;
-      for (std::size_t i = 0; i < e.pistons.size(); ++i) {
-        const piston_spec& s = e.pistons[i];
-        piston<double> p;
-        p.name = s.name;
-        p.point_B = Eigen::Vector3d(-s.station, s.lateral, -s.height_above_axis);  // from the nose
-        p.direction_B = detail::vec(s.direction_B);
-        p.stroke = s.stroke;
-        p.measure = s.measure == stroke_measure_kind::pylon_z ? stroke_measure::pylon_z : stroke_measure::piston_axis;
-        if (s.constant_force) {
-          p.force = s.force;
-        } else {
-          std::vector<force_curve::point> pts;
-          for (const auto& pt : s.curve) pts.push_back({pt[0], pt[1]});
-          p.law = force_law::curve;
-          p.curve = force_curve(s.curve_argument == curve_argument_kind::stroke ? curve_argument::stroke
-                                                                               : curve_argument::time,
-                                std::move(pts), "ejector.pistons[" + std::to_string(i) + "].force_curve");
-        }
-        ps.push_back(std::move(p));
-      }
-      return piston_ejector<double>(std::move(ps), {}, "ejector");
+  std::vector<piston<double>> ps;
+  for (std::size_t i = 0; i < e.pistons.size(); ++i) {
+    const piston_spec& s = e.pistons[i];
+    piston<double> p;
+    p.name = s.name;
+    p.point_B = Eigen::Vector3d(-s.station, s.lateral, -s.height_above_axis);  // from the nose
+    p.direction_B = detail::vec(s.direction_B);
+    p.stroke = s.stroke;
+    p.measure = s.measure == stroke_measure_kind::pylon_z ? stroke_measure::pylon_z : stroke_measure::piston_axis;
+    if (s.constant_force) {
+      p.force = s.force;
+    } else {
+      std::vector<force_curve::point> pts;
+      for (const auto& pt : s.curve) pts.push_back({pt[0], pt[1]});
+      p.law = force_law::curve;
+      p.curve = force_curve(s.curve_argument == curve_argument_kind::stroke ? curve_argument::stroke
+                                                                           : curve_argument::time,
+                            std::move(pts), "ejector.pistons[" + std::to_string(i) + "].force_curve");
     }
-    case ejector_kind::imposed_stroke: return imposed_stroke<double>(e.stroke, e.stroke_velocity, {}, "ejector");
-    case ejector_kind::prescribed_motion: {
-      std::vector<prescribed_pose> table;
-      for (const prescribed_row& r : e.table)
-        table.push_back({r.t, Eigen::Vector3d(r.x, r.y, r.z), r.psi, r.theta, r.phi});
-      return prescribed_motion<double>(std::move(table),
-                                       e.estimate == velocity_estimate_kind::second_order
-                                           ? velocity_estimate::second_order
-                                           : velocity_estimate::report_003_one_sided,
-                                       "ejector");
-    }
+    ps.push_back(std::move(p));
   }
-  return no_ejector<double>{};
+  return piston_ejector<double>(std::move(ps), {}, "ejector");
+}
+
+STORESEP_DECL any_ejector<double> imposed_stroke_model::build(const imposed_stroke_spec& e) {
+  return ejectors::imposed_stroke<double>(e.stroke, e.stroke_velocity, {}, "ejector");
+}
+
+STORESEP_DECL any_ejector<double> prescribed_motion_model::build(const prescribed_motion_spec& e) {
+  using namespace ejectors;
+  std::vector<prescribed_pose> table;
+  for (const prescribed_row& r : e.table) table.push_back({r.t, Eigen::Vector3d(r.x, r.y, r.z), r.psi, r.theta, r.phi});
+  return prescribed_motion<double>(std::move(table),
+                                   e.estimate == velocity_estimate_kind::second_order
+                                       ? velocity_estimate::second_order
+                                       : velocity_estimate::report_003_one_sided,
+                                   "ejector");
+}
+
+STORESEP_DECL any_ejector<double> build_ejector_policy(const ejector_spec& e) {
+  any_ejector<double> built;
+  ejector_list::for_each([&](auto entry) {
+    using model = typename decltype(entry)::type;
+    if (const auto* s = std::get_if<typename model::settings_type>(&e)) built = model::build(*s);
+  });
+  return built;
 }
 
 namespace detail {
@@ -284,14 +298,15 @@ STORESEP_DECL void validate_controller(const std::optional<controller_spec>& s) 
 }
 
 STORESEP_DECL void check_starting_clearance(const case_spec& c) {
-  if (c.ejector.model != ejector_kind::initial_separation) return;
+  const auto* separation = std::get_if<initial_separation_spec>(&c.ejector);
+  if (!separation) return;
   if (!c.store.geometry || !c.aircraft || !c.carriage.cg_A) return;
-  if (c.ejector.offset == triple{0, 0, 0}) return;  // the carriage pose, checked already
+  if (separation->offset == triple{0, 0, 0}) return;  // the carriage pose, checked already
   const geometry::store_geometry g = make_store_geometry(c.store);
   const aero::aircraft::aircraft_configuration a = make_aircraft(*c.aircraft);
   const aero::carriage_placement p = make_carriage_placement(c.carriage);
   const Eigen::Matrix3d R_AB = p.attitude_AB.toRotationMatrix();
-  const Eigen::Vector3d cg_A = p.cg_A + R_AB * detail::vec(c.ejector.offset);
+  const Eigen::Vector3d cg_A = p.cg_A + R_AB * detail::vec(separation->offset);
   const geometry::placed_store_body body{&g.body, cg_A + R_AB * Eigen::Vector3d(c.store.cg_from_nose, 0, 0),
                                          R_AB * Eigen::Vector3d(-1, 0, 0)};
   geometry::require_carriage_clearance(body, a.surfaces, "ejector.offset");

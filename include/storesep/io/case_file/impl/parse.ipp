@@ -324,55 +324,54 @@ STORESEP_DECL std::vector<std::array<double, 2>> parse_force_curve(object_reader
   return pts;
 }
 
-STORESEP_DECL piston_spec parse_piston(object_reader p, std::size_t index) {
-  piston_spec s;
-  s.name = p.text_or("name", "piston " + std::to_string(index + 1), "a name (used in event names)");
-  if (s.name.empty()) throw invalid_input(p.key_path("name"), "\"\"", "a non-empty name");
-  s.station = p.checked("station", dimension::length, finite, "the station aft of the nose (a finite length)");
-  s.height_above_axis = p.checked("height_above_axis", dimension::length, finite,
-                                  "the height of the point above the store axis (a finite length)");
-  s.lateral = p.checked("lateral", dimension::length, finite, "a finite offset to starboard", 0.0);
-  if (p.has("direction") && p.has("cant_angle"))
-    throw invalid_input(p.key_path("direction"), "both \"direction\" and \"cant_angle\"",
+}  // namespace detail
+
+STORESEP_DECL void piston_name_codec::read(object_reader& p, std::string_view key, std::string& name) {
+  name = p.text_or(key, name, "a name (used in event names)");
+  if (name.empty()) throw invalid_input(p.key_path(key), "\"\"", "a non-empty name");
+}
+
+STORESEP_DECL void line_of_action_codec::read(object_reader& p, std::string_view key, triple& direction_B) {
+  using namespace detail;
+  if (p.has(key) && p.has("cant_angle"))
+    throw invalid_input(p.key_path(key), "both \"direction\" and \"cant_angle\"",
                         "one of them: the line of action in body axes, or a cant from body z towards +y");
-  if (p.has("direction")) {
-    s.direction_B = read_triple(*p.optional("direction"), p.key_path("direction"), dimension::dimensionless,
-                                p.context().units);
-    if (s.direction_B[0] == 0 && s.direction_B[1] == 0 && s.direction_B[2] == 0)
-      throw invalid_input(p.key_path("direction"), "[0, 0, 0]", "a non-zero vector (the line of action, body axes)");
+  if (p.has(key)) {
+    direction_B = read_triple(*p.optional(key), p.key_path(key), dimension::dimensionless, p.context().units);
+    if (direction_B[0] == 0 && direction_B[1] == 0 && direction_B[2] == 0)
+      throw invalid_input(p.key_path(key), "[0, 0, 0]", "a non-zero vector (the line of action, body axes)");
     // The cant_angle form's rule (|cant| < 90 deg): a piston pushes the store down, away from
     // the pylon, so its line of action has a positive body-z component.
-    if (!(s.direction_B[2] > 0.0))
-      throw invalid_input(p.key_path("direction"), "[" + storesep::detail::to_text(s.direction_B[0]) + ", " +
-                                                       storesep::detail::to_text(s.direction_B[1]) + ", " +
-                                                       storesep::detail::to_text(s.direction_B[2]) + "]",
+    if (!(direction_B[2] > 0.0))
+      throw invalid_input(p.key_path(key), "[" + storesep::detail::to_text(direction_B[0]) + ", " +
+                                               storesep::detail::to_text(direction_B[1]) + ", " +
+                                               storesep::detail::to_text(direction_B[2]) + "]",
                           "a line of action with a positive body-z component (a piston pushes the store down, "
                           "away from the pylon; body z is down at carriage)");
   } else {
     const double k = p.checked("cant_angle", dimension::angle, [](double v) { return std::abs(v) < 0.5 * 3.14159265358979; },
                                "|cant angle| < 90 deg (a piston pushes the store down)", 0.0);
-    s.direction_B = {0.0, std::sin(k), std::cos(k)};
+    direction_B = {0.0, std::sin(k), std::cos(k)};
   }
-  const bool has_force = p.has("force"), has_curve = p.has("force_curve");
+}
+
+STORESEP_DECL void piston_force_codec::read(object_reader& p, std::string_view key, piston_spec& s) {
+  using namespace detail;
+  const bool has_force = p.has(key), has_curve = p.has("force_curve");
   if (has_force == has_curve)
-    throw invalid_input(p.key_path("force"), has_force ? "both \"force\" and \"force_curve\"" : "nothing (missing)",
+    throw invalid_input(p.key_path(key), has_force ? "both \"force\" and \"force_curve\"" : "nothing (missing)",
                         "either \"force\" (constant, > 0) or \"force_curve\"");
   if (has_force) {
-    s.force = p.checked("force", dimension::force, positive, "a force > 0 (magnitude along the line of action)");
+    s.force = p.checked(key, dimension::force, positive, "a force > 0 (magnitude along the line of action)");
   } else {
     s.constant_force = false;
     s.curve = parse_force_curve(p.child("force_curve", "an object {argument, points | csv}"), s.curve_argument);
   }
-  s.stroke = p.checked("stroke", dimension::length, positive, "a stroke length > 0");
-  s.measure = p.choice<stroke_measure_kind>("stroke_measure", {{"pylon_z", stroke_measure_kind::pylon_z},
-                                                               {"piston_axis", stroke_measure_kind::piston_axis}},
-                                            stroke_measure_kind::pylon_z);
-  p.finish();
-  return s;
 }
 
-STORESEP_DECL std::vector<prescribed_row> parse_prescribed_table(object_reader& e) {
-  std::vector<prescribed_row> rows;
+STORESEP_DECL void prescribed_table_codec::read(object_reader& e, std::string_view, std::vector<prescribed_row>& rows) {
+  using namespace detail;
+  rows.clear();
   const bool inline_rows = e.has("table"), file = e.has("csv");
   if (inline_rows == file)
     throw invalid_input(e.key_path("table"), inline_rows ? "both \"table\" and \"csv\"" : "nothing (missing)",
@@ -414,48 +413,27 @@ STORESEP_DECL std::vector<prescribed_row> parse_prescribed_table(object_reader& 
       rows.push_back(r);
     }
   }
-  return rows;
 }
 
+namespace detail {
+/// Default-constructed spec of entry `index` of ejector_list.
+template <std::size_t... I>
+ejector_spec ejector_settings_at(std::size_t index, std::index_sequence<I...>) {
+  ejector_spec s;
+  ((index == I ? (void)s.template emplace<I>() : (void)0), ...);
+  return s;
+}
 }  // namespace detail
+
 STORESEP_DECL ejector_spec parse_ejector(object_reader r) {
   using namespace detail;
-  ejector_spec e;
-  e.model = r.choice<ejector_kind>("model", {{"none", ejector_kind::none},
-                                             {"initial_separation", ejector_kind::initial_separation},
-                                             {"pistons", ejector_kind::pistons},
-                                             {"imposed_stroke", ejector_kind::imposed_stroke},
-                                             {"prescribed_motion", ejector_kind::prescribed_motion}});
-  const unit_system sys = r.context().units;
-  switch (e.model) {
-    case ejector_kind::none: break;
-    case ejector_kind::initial_separation:
-      if (const json* v = r.optional("offset")) e.offset = read_triple(*v, r.key_path("offset"), dimension::length, sys);
-      if (const json* v = r.optional("velocity")) e.velocity = read_triple(*v, r.key_path("velocity"), dimension::velocity, sys);
-      if (const json* v = r.optional("angular_velocity"))
-        e.angular_velocity = read_triple(*v, r.key_path("angular_velocity"), dimension::angular_velocity, sys);
-      break;
-    case ejector_kind::pistons: {
-      const json& a = array_at(r, "pistons", "a non-empty array of pistons");
-      for (std::size_t i = 0; i < a.size(); ++i)
-        e.pistons.push_back(parse_piston(object_reader(a[i], r.key_path("pistons") + "[" + std::to_string(i) + "]",
-                                                       r.context(), "a piston object"), i));
-      break;
-    }
-    case ejector_kind::imposed_stroke:
-      e.stroke = r.checked("stroke", dimension::length, positive, "a stroke length > 0");
-      e.stroke_velocity = r.checked("velocity", dimension::velocity, positive,
-                                    "an imposed velocity > 0 (downward, along pylon z)");
-      break;
-    case ejector_kind::prescribed_motion:
-      e.table = parse_prescribed_table(r);
-      e.estimate = r.choice<velocity_estimate_kind>(
-          "velocity_estimate", {{"second_order", velocity_estimate_kind::second_order},
-                                {"report_003_one_sided", velocity_estimate_kind::report_003_one_sided}},
-          velocity_estimate_kind::second_order);
-      break;
-  }
-  r.finish("for this ejector model");
+  std::string names;
+  for (const std::string_view n : ejector_list::names) append_quoted(names, n);
+  const json& m = r.required("model", "one of " + names);
+  const std::size_t index = m.is_string() ? ejector_list::index_of(m.get<std::string>()) : ejector_list::size;
+  if (index == ejector_list::size) throw invalid_input(r.key_path("model"), type_name(m), "one of " + names);
+  ejector_spec e = ejector_settings_at(index, std::make_index_sequence<ejector_list::size>{});
+  std::visit([&](auto& spec) { read_settings(r, spec, "for this ejector model"); }, e);
   return e;
 }
 
@@ -870,8 +848,11 @@ STORESEP_DECL void check_body_points(const case_spec& c) {
                             : std::string("a station aft of the nose (>= 0)"));
   };
   station_ok(c.store.cg_from_nose, "store.cg_from_nose", true);
-  for (std::size_t i = 0; i < c.ejector.pistons.size(); ++i) {
-    const piston_spec& p = c.ejector.pistons[i];
+  const std::vector<piston_spec> no_pistons;
+  const auto* pistons = std::get_if<pistons_spec>(&c.ejector);
+  const std::vector<piston_spec>& ps = pistons ? pistons->pistons : no_pistons;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const piston_spec& p = ps[i];
     const std::string at = "ejector.pistons[" + std::to_string(i) + "]";
     station_ok(p.station, at + ".station", false);
     const double d = std::hypot(p.height_above_axis, p.lateral);
@@ -883,8 +864,9 @@ STORESEP_DECL void check_body_points(const case_spec& c) {
                           "a point on the store's skin: within 1.25 x its radius " + si_text(*r_max, dimension::length) +
                               " of the axis");
   }
-  if (c.ejector.model == ejector_kind::initial_separation && c.ejector.offset[2] < 0.0)
-    throw invalid_input("ejector.offset[2]", si_text(c.ejector.offset[2], dimension::length),
+  const auto* separation = std::get_if<initial_separation_spec>(&c.ejector);
+  if (separation && separation->offset[2] < 0.0)
+    throw invalid_input("ejector.offset[2]", si_text(separation->offset[2], dimension::length),
                         "an offset >= 0 along Pylon z (down): a negative one starts the store inside the pylon");
 }
 

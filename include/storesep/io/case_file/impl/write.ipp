@@ -22,17 +22,6 @@ STORESEP_DECL json_t radians_per_second(double v) { return json_t{{"value", v}, 
 
 STORESEP_DECL json_t array3(const triple& t) { return json_t::array({t[0], t[1], t[2]}); }
 
-STORESEP_DECL const char* ejector_name(ejector_kind k) {
-  switch (k) {
-    case ejector_kind::none: return "none";
-    case ejector_kind::initial_separation: return "initial_separation";
-    case ejector_kind::pistons: return "pistons";
-    case ejector_kind::imposed_stroke: return "imposed_stroke";
-    case ejector_kind::prescribed_motion: return "prescribed_motion";
-  }
-  return "none";
-}
-
 STORESEP_DECL const char* profile_shape_name(profile_shape k) {
   switch (k) {
     case profile_shape::tangent_ogive_nose: return "tangent_ogive_nose";
@@ -184,12 +173,16 @@ STORESEP_DECL const char* aero_model_name(aero_kind k) {
   return "none";
 }
 
-STORESEP_DECL const char* ejector_model_name(ejector_kind k) { return detail::ejector_name(k); }
-
 STORESEP_DECL nlohmann::json controller_json(const controller_spec& s) {
   nlohmann::json c = std::visit([](const auto& k) { return detail::schema_writer::written(k); }, s);
   c["model"] = std::string(controller_name(s));
   return c;
+}
+
+STORESEP_DECL nlohmann::json ejector_json(const ejector_spec& s) {
+  nlohmann::json e = std::visit([](const auto& k) { return detail::schema_writer::written(k); }, s);
+  e["model"] = std::string(ejector_model_name(s));
+  return e;
 }
 
 STORESEP_DECL nlohmann::json integrator_json(const integrator_spec& s) {
@@ -261,57 +254,7 @@ STORESEP_DECL nlohmann::json to_json(const case_spec& c) {
   if (c.flight.gravity) flight["gravity"] = *c.flight.gravity;
   j["flight"] = flight;
 
-  json_t ej;
-  ej["model"] = detail::ejector_name(c.ejector.model);
-  switch (c.ejector.model) {
-    case ejector_kind::none: break;
-    case ejector_kind::initial_separation:
-      ej["offset"] = detail::array3(c.ejector.offset);
-      ej["velocity"] = detail::array3(c.ejector.velocity);
-      ej["angular_velocity"] = json_t::array({detail::radians_per_second(c.ejector.angular_velocity[0]),
-                                              detail::radians_per_second(c.ejector.angular_velocity[1]),
-                                              detail::radians_per_second(c.ejector.angular_velocity[2])});
-      break;
-    case ejector_kind::pistons: {
-      json_t ps = json_t::array();
-      for (const piston_spec& p : c.ejector.pistons) {
-        json_t q;
-        q["name"] = p.name;
-        q["station"] = p.station;
-        q["height_above_axis"] = p.height_above_axis;
-        q["lateral"] = p.lateral;
-        q["direction"] = detail::array3(p.direction_B);
-        if (p.constant_force) {
-          q["force"] = p.force;
-        } else {
-          json_t pts = json_t::array();
-          for (const auto& pt : p.curve) pts.push_back(json_t::array({pt[0], pt[1]}));
-          q["force_curve"] = json_t{{"argument", p.curve_argument == curve_argument_kind::stroke ? "stroke" : "time"},
-                                    {"points", pts}};
-        }
-        q["stroke"] = p.stroke;
-        q["stroke_measure"] = p.measure == stroke_measure_kind::pylon_z ? "pylon_z" : "piston_axis";
-        ps.push_back(q);
-      }
-      ej["pistons"] = ps;
-      break;
-    }
-    case ejector_kind::imposed_stroke:
-      ej["stroke"] = c.ejector.stroke;
-      ej["velocity"] = c.ejector.stroke_velocity;
-      break;
-    case ejector_kind::prescribed_motion: {
-      json_t rows = json_t::array();
-      for (const prescribed_row& r : c.ejector.table)
-        rows.push_back(json_t::array({r.t, r.x, r.y, r.z, detail::radians(r.psi), detail::radians(r.theta),
-                                      detail::radians(r.phi)}));
-      ej["table"] = rows;
-      ej["velocity_estimate"] =
-          c.ejector.estimate == velocity_estimate_kind::second_order ? "second_order" : "report_003_one_sided";
-      break;
-    }
-  }
-  j["ejector"] = ej;
+  j["ejector"] = ejector_json(c.ejector);
 
   json_t aero;
   aero["model"] = aero_model_name(c.aero.model);

@@ -11,6 +11,7 @@
 #include <iomanip>
 #include <new>
 #include <sstream>
+#include <variant>
 #include <vector>
 
 #include "storesep/aero/tables/out_of_range.hpp"
@@ -46,10 +47,10 @@ STORESEP_DECL void describe_case(const case_file::loaded_case& lc, const output_
   out << "  flight:     M " << fixed(s.flight.mach(), 3) << ", V " << fixed(s.flight.airspeed / u.velocity, 1) << " "
       << u.velocity_name << ", rho " << s.flight.density << " kg/m^3, q " << fixed(s.flight.dynamic_pressure(), 0)
       << " Pa, aircraft alpha " << fixed(units::to_degrees(s.flight.angle_of_attack), 2) << " deg\n";
-  out << "  ejector:    " << case_file::ejector_model_name(c.ejector.model);
-  if (c.ejector.model == case_file::ejector_kind::pistons) {
-    out << " (" << c.ejector.pistons.size() << "):";
-    for (const case_file::piston_spec& p : c.ejector.pistons) {
+  out << "  ejector:    " << case_file::ejector_model_name(c.ejector);
+  if (const auto* pistons = std::get_if<case_file::pistons_spec>(&c.ejector)) {  // each piston, output units
+    out << " (" << pistons->pistons.size() << "):";
+    for (const case_file::piston_spec& p : pistons->pistons) {
       out << " " << p.name << " at " << fixed(p.station / u.length, 3) << " " << u.length_name;
       if (p.constant_force) out << " " << fixed(p.force / u.force, 1) << " " << u.force_name;
       else out << " (force curve)";
