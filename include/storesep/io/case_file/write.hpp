@@ -24,8 +24,6 @@ STORESEP_DECL const char* flowfield_model_name(flowfield_kind k);
 /// the model's name and its descriptor's `describe` (aero_list.hpp).
 STORESEP_DECL void describe_aero(std::ostream& out, const aero_spec& s);
 
-STORESEP_DECL const char* ejector_model_name(ejector_kind k);
-
 /// One line for summaries: "fixed (dt 0.0001 s)", from the controller's settings listing.
 STORESEP_DECL std::string controller_summary(const controller_spec& s);
 /// The integrator's name, with its settings when it is self-controlled.
