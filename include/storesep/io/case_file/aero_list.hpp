@@ -29,18 +29,9 @@ using aero_list = policy_list<
     named_policy<slender_body_model,          "slender_body",          "report 002's slender-body loads in the aircraft's flowfield">>;
 // clang-format on
 
-namespace detail {
-template <class List>
-struct aero_variant_of;
-template <class... E>
-struct aero_variant_of<policy_list<E...>> {
-  using type = std::variant<typename E::type::settings_type...>;
-};
-}  // namespace detail
-
 /// A case's aero model: the spec of one entry of `aero_list` (the variant's index is the
 /// entry's; the first, "none", is the default).
-using aero_spec = typename detail::aero_variant_of<aero_list>::type;
+using aero_spec = settings_variant<aero_list>;
 
 /// The case-file name of the aero model a spec holds.
 inline std::string_view aero_model_name(const aero_spec& s) { return aero_list::names[s.index()]; }

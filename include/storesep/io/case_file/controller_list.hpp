@@ -26,18 +26,9 @@ using controller_list = policy_list<
     named_policy<stepping::inverse_rate_law<double>,       "inverse_rate_law",   "report 000's open-loop dt = K/Q">>;
 // clang-format on
 
-namespace detail {
-template <class List>
-struct settings_variant_of;
-template <class... E>
-struct settings_variant_of<policy_list<E...>> {
-  using type = std::variant<typename E::type::settings_type...>;
-};
-}  // namespace detail
-
 /// A case's step controller: the settings of one entry of `controller_list` (the variant's
 /// index is the entry's).
-using controller_spec = typename detail::settings_variant_of<controller_list>::type;
+using controller_spec = settings_variant<controller_list>;
 
 /// The case-file name of the controller a spec holds.
 inline std::string_view controller_name(const controller_spec& s) { return controller_list::names[s.index()]; }

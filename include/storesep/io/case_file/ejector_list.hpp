@@ -27,18 +27,9 @@ using ejector_list = policy_list<
     named_policy<prescribed_motion_model,  "prescribed_motion",  "pose from a table of time (report 003)">>;
 // clang-format on
 
-namespace detail {
-template <class List>
-struct ejector_variant_of;
-template <class... E>
-struct ejector_variant_of<policy_list<E...>> {
-  using type = std::variant<typename E::type::settings_type...>;
-};
-}  // namespace detail
-
 /// A case's ejector: the spec of one entry of `ejector_list` (the variant's index is the
 /// entry's); the default is "none".
-using ejector_spec = typename detail::ejector_variant_of<ejector_list>::type;
+using ejector_spec = settings_variant<ejector_list>;
 
 /// The case-file name of the ejector model a spec holds.
 inline std::string_view ejector_model_name(const ejector_spec& s) { return ejector_list::names[s.index()]; }

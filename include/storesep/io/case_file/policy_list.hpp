@@ -13,6 +13,7 @@
 #include <tuple>
 #include <type_traits>
 #include <utility>
+#include <variant>
 
 namespace storesep::io::case_file {
 
@@ -70,5 +71,19 @@ struct policy_list {
   using slice = typename detail::list_slice<First, std::make_index_sequence<(Last < size ? Last : size) - First>,
                                             Entries...>::type;
 };
+
+namespace detail {
+template <class List>
+struct settings_variant_of;
+template <class... E>
+struct settings_variant_of<policy_list<E...>> {
+  using type = std::variant<typename E::type::settings_type...>;
+};
+}  // namespace detail
+
+/// A family's spec in a case: the settings of one entry of `List` (the variant's index is the
+/// entry's; the first entry's settings are the default).
+template <class List>
+using settings_variant = typename detail::settings_variant_of<List>::type;
 
 }  // namespace storesep::io::case_file

@@ -134,40 +134,61 @@ void read_settings(object_reader& r, T& s, std::string_view note = {}) {
   r.finish(note);
 }
 
-/// Writes a settings struct into a JSON object. `serialize` is a non-const member (one listing
-/// for reading and writing, as in Boost.Serialization); the writer only reads the fields.
-class schema_writer {
+/// What the writer and the printer share: an output archive has every field, so an optional
+/// field is a required one and an absent `std::optional` is skipped (CRTP over `required` and
+/// `required_object`).
+template <class Derived>
+class schema_output {
  public:
   static constexpr bool reading = false;
-  explicit schema_writer(nlohmann::json& j) : j_(j) {}
-
   bool has(std::string_view) const { return false; }
+
+  template <class Ok>
+  void optional(std::string_view key, const double& v, schema::dimension d, Ok ok, std::string_view e) {
+    self().required(key, v, d, ok, e);
+  }
+  template <class Ok>
+  void maybe(std::string_view key, const std::optional<double>& v, schema::dimension d, Ok ok, std::string_view e) {
+    if (v) self().required(key, *v, d, ok, e);
+  }
+  template <class T>
+  void optional_object(std::string_view key, const T& s, std::string_view what) {
+    self().required_object(key, s, what);
+  }
+  template <class T>
+  void maybe_object(std::string_view key, const std::optional<T>& s, std::string_view what) {
+    if (s) self().required_object(key, *s, what);
+  }
+
+ protected:
+  /// Runs `s`'s listing through `a` (`serialize(a)`, or `serialize(a, 0)` for list items).
+  template <class T, class A>
+  static void run_listing(const T& s, A& a) {
+    if constexpr (requires { const_cast<T&>(s).serialize(a, std::size_t{0}); })
+      const_cast<T&>(s).serialize(a, std::size_t{0});
+    else
+      const_cast<T&>(s).serialize(a);
+  }
+
+ private:
+  Derived& self() { return static_cast<Derived&>(*this); }
+};
+
+/// Writes a settings struct into a JSON object. `serialize` is a non-const member (one listing
+/// for reading and writing, as in Boost.Serialization); the writer only reads the fields.
+class schema_writer : public schema_output<schema_writer> {
+ public:
+  explicit schema_writer(nlohmann::json& j) : j_(j) {}
 
   template <class Ok>
   void required(std::string_view key, const double& v, schema::dimension d, Ok, std::string_view) {
     j_[std::string(key)] = quantity(v, d);
-  }
-  template <class Ok>
-  void optional(std::string_view key, const double& v, schema::dimension d, Ok ok, std::string_view e) {
-    required(key, v, d, ok, e);
   }
   void flag(std::string_view key, const bool& b) { j_[std::string(key)] = b; }
 
   template <class T>
   void required_object(std::string_view key, const T& s, std::string_view) {
     j_[std::string(key)] = written(s);
-  }
-  template <class T>
-  void optional_object(std::string_view key, const T& s, std::string_view what) {
-    required_object(key, s, what);
-  }
-  template <class T>
-  void maybe_object(std::string_view key, const std::optional<T>& s, std::string_view what) {
-    if (s) required_object(key, *s, what);
-  }
-  template <class Ok>
-  void maybe(std::string_view key, const std::optional<double>& v, schema::dimension d, Ok ok, std::string_view e) {
-    if (v) required(key, *v, d, ok, e);
   }
   void triple(std::string_view key, const std::array<double, 3>& v, schema::dimension d) {
     j_[std::string(key)] = nlohmann::json::array({quantity(v[0], d), quantity(v[1], d), quantity(v[2], d)});
@@ -199,10 +220,7 @@ class schema_writer {
   static nlohmann::json written(const T& s) {
     nlohmann::json j = nlohmann::json::object();
     schema_writer a(j);
-    if constexpr (requires { const_cast<T&>(s).serialize(a, std::size_t{0}); })
-      const_cast<T&>(s).serialize(a, std::size_t{0});
-    else
-      const_cast<T&>(s).serialize(a);
+    run_listing(s, a);
     return j;
   }
 
@@ -219,39 +237,20 @@ class schema_writer {
 };
 
 /// Prints a settings struct as "key value unit, ..." (SI; nested keys as "tolerance.relative").
-class schema_printer {
+class schema_printer : public schema_output<schema_printer> {
  public:
-  static constexpr bool reading = false;
   explicit schema_printer(std::string& out, std::string prefix = {}) : out_(out), prefix_(std::move(prefix)) {}
-
-  bool has(std::string_view) const { return false; }
 
   template <class Ok>
   void required(std::string_view key, const double& v, schema::dimension d, Ok, std::string_view) {
     item(key, si_text(v, d));
-  }
-  template <class Ok>
-  void optional(std::string_view key, const double& v, schema::dimension d, Ok ok, std::string_view e) {
-    required(key, v, d, ok, e);
   }
   void flag(std::string_view key, const bool& b) { item(key, b ? "true" : "false"); }
 
   template <class T>
   void required_object(std::string_view key, const T& s, std::string_view) {
     schema_printer p(out_, prefix_ + std::string(key) + ".");
-    const_cast<T&>(s).serialize(p);
-  }
-  template <class T>
-  void optional_object(std::string_view key, const T& s, std::string_view what) {
-    required_object(key, s, what);
-  }
-  template <class T>
-  void maybe_object(std::string_view key, const std::optional<T>& s, std::string_view what) {
-    if (s) required_object(key, *s, what);
-  }
-  template <class Ok>
-  void maybe(std::string_view key, const std::optional<double>& v, schema::dimension d, Ok ok, std::string_view e) {
-    if (v) required(key, *v, d, ok, e);
+    run_listing(s, p);
   }
   void triple(std::string_view key, const std::array<double, 3>& v, schema::dimension d) {
     item(key, "(" + si_text(v[0], d) + ", " + si_text(v[1], d) + ", " + si_text(v[2], d) + ")");
@@ -281,10 +280,7 @@ class schema_printer {
   static std::string printed(const T& s) {
     std::string out;
     schema_printer p(out);
-    if constexpr (requires { const_cast<T&>(s).serialize(p, std::size_t{0}); })
-      const_cast<T&>(s).serialize(p, std::size_t{0});
-    else
-      const_cast<T&>(s).serialize(p);
+    run_listing(s, p);
     return out;
   }
 
