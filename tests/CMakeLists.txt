@@ -17,11 +17,13 @@ set_source_files_properties(support/catch_main.cpp PROPERTIES COMPILE_OPTIONS -W
 # the header-only form is built by tests/consumer and the fuzz target.
 target_link_libraries(storesep_catch_main PUBLIC Catch2::Catch2 storesep::compiled storesep_warnings)
 target_include_directories(storesep_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# Release compiles the tests at -O2 (after the build type's -O3, so it wins): -O3's extra
-# inlining and vectorisation cost a test file 40 % more compile time (18 against 12.5 CPU-s for
-# simulator/restart_test.cpp) for code whose speed nobody measures. No fast-math either way, so
-# the results are the same; the library (src/), the benchmarks and the examples stay at -O3.
-target_compile_options(storesep_catch_main PUBLIC $<$<CONFIG:Release>:-O2>)
+# Release compiles the tests at -O1 (after the build type's -O3, so it wins): -O3's extra
+# inlining and vectorisation cost a test file 40 % more compile time than -O2 (18 against
+# 12.5 CPU-s for simulator/restart_test.cpp), and -O2 another 34 % over -O1 (39 against 29 CPU-s
+# for the simulator folder's unity file), for code whose speed nobody measures (the Release tests
+# run in about a minute either way). No fast-math at any level, so the results are the same; the
+# library (src/), the benchmarks and the examples stay at -O3.
+target_compile_options(storesep_catch_main PUBLIC $<$<CONFIG:Release>:-O1>)
 
 # One precompiled header for every test executable: Catch2, Eigen and the standard library
 # (tests/support/precompiled.hpp), parsed once instead of once per test file.
@@ -61,6 +63,13 @@ foreach(dir IN LISTS test_dirs)
                                                UNITY_BUILD_UNIQUE_ID STORESEP_UNITY_ID)
   endif()
   target_compile_definitions(${target} PRIVATE STORESEP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/cases")
+  if(dir STREQUAL "integrators" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # At -O1 GCC 12 inlines odeint's copies of its (deliberately uninitialised) scratch states
+    # differently and reports them inside Eigen's headers, where the pragmas of
+    # integrators/odeint.hpp (STORESEP_ODEINT_COPIES_SCRATCH) cannot reach: the same false
+    # positive, silenced for the odeint tests only.
+    target_compile_options(${target} PRIVATE -Wno-uninitialized -Wno-maybe-uninitialized)
+  endif()
   catch_discover_tests(${target} TEST_PREFIX "${dir}: " PROPERTIES TIMEOUT 600)
 endforeach()
 
@@ -76,6 +85,25 @@ foreach(dir IN LISTS eigen_inc Boost_INCLUDE_DIRS)
     list(APPEND compile_fail_includes -isystem ${dir})
   endif()
 endforeach()
+# One precompiled header of what they include (the simulator and Boost.Odeint), built with the
+# same command line: each compile-fail program parses it in 2-4 s instead of 5-9 s (their
+# diagnostics are the same: they come from the program's own instantiations). A missing or
+# unusable precompiled header only costs time (-include reads the header itself).
+set(compile_fail_pch_dir ${CMAKE_CURRENT_BINARY_DIR}/compile_fail_pch)
+file(WRITE ${compile_fail_pch_dir}/compile_fail_pch.hpp
+     "#include \"storesep/simulator.hpp\"\n#include \"storesep/integrators/odeint.hpp\"\n")
+if(NOT STORESEP_SANITIZE)  # the sanitizer configuration does not run the compile-fail tests
+  add_custom_command(OUTPUT ${compile_fail_pch_dir}/compile_fail_pch.hpp.gch
+                     COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 ${compile_fail_includes} -x c++-header
+                             -MD -MF ${compile_fail_pch_dir}/compile_fail_pch.d
+                             ${compile_fail_pch_dir}/compile_fail_pch.hpp -o ${compile_fail_pch_dir}/compile_fail_pch.hpp.gch
+                     DEPENDS ${compile_fail_pch_dir}/compile_fail_pch.hpp
+                     DEPFILE ${compile_fail_pch_dir}/compile_fail_pch.d
+                     COMMENT "Precompiled header of the compile-fail tests" VERBATIM)
+  add_custom_target(storesep_compile_fail_pch ALL DEPENDS ${compile_fail_pch_dir}/compile_fail_pch.hpp.gch)
+endif()
+list(APPEND compile_fail_includes -include ${compile_fail_pch_dir}/compile_fail_pch.hpp)
+
 foreach(src IN LISTS compile_fail_sources)
   get_filename_component(name ${src} NAME_WE)
   file(STRINGS ${src} first_line LIMIT_COUNT 1)
@@ -139,6 +167,10 @@ if(NOT STORESEP_SANITIZE)
   # A link check and a small lattice: unoptimised (-O0 after the build type's -O3) it costs
   # about half the compile time.
   target_compile_options(storesep_header_only_check PRIVATE -O0)
+  # Both units parse the same headers (nlohmann-json, Boost.Odeint, the case-file layer): once,
+  # as a precompiled header. Each unit still compiles the inline definitions it uses, so the
+  # link check is the same.
+  target_precompile_headers(storesep_header_only_check PRIVATE header_only_check/headers.hpp)
   target_link_libraries(storesep_header_only_check PRIVATE storesep::storesep nlohmann_json::nlohmann_json
                                                            storesep_warnings)
   add_test(NAME "header_only: two translation units link and evaluate a vortex lattice"
