@@ -167,10 +167,6 @@ if(NOT STORESEP_SANITIZE)
   # A link check and a small lattice: unoptimised (-O0 after the build type's -O3) it costs
   # about half the compile time.
   target_compile_options(storesep_header_only_check PRIVATE -O0)
-  # Both units parse the same headers (nlohmann-json, Boost.Odeint, the case-file layer): once,
-  # as a precompiled header. Each unit still compiles the inline definitions it uses, so the
-  # link check is the same.
-  target_precompile_headers(storesep_header_only_check PRIVATE header_only_check/headers.hpp)
   target_link_libraries(storesep_header_only_check PRIVATE storesep::storesep nlohmann_json::nlohmann_json
                                                            storesep_warnings)
   add_test(NAME "header_only: two translation units link and evaluate a vortex lattice"
