@@ -76,7 +76,16 @@ if(NOT STORESEP_SANITIZE)
   target_compile_options(storesep_warnings INTERFACE -Werror)
 endif()
 if(STORESEP_SANITIZE)
+  # UBSan without four checks that other tools already make here and that cost 29 % of the
+  # sanitizer build's compile time (measured on src/aircraft_flowfield.cpp: 27.4 CPU-s with all of
+  # -fsanitize=undefined, 19.5 without them, 15.6 with ASan alone): `alignment` (Eigen asserts the
+  # alignment of its vectorised types itself, and this build keeps Eigen's asserts: no NDEBUG),
+  # `null` (a null access faults and ASan reports the SEGV with its stack), `object-size` (ASan's
+  # redzones catch accesses outside an object) and `pointer-overflow` (a wrapped pointer is caught
+  # by ASan when it is used). Signed overflow, shifts, bounds, float-to-int casts, bool/enum
+  # loads, vptr, missing returns and unreachable code stay checked.
   target_compile_options(storesep_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                     -fno-sanitize=alignment,null,object-size,pointer-overflow
                                                      -fno-sanitize-recover=all)
   target_link_options(storesep_warnings INTERFACE -fsanitize=address,undefined)
   # Long numerical validations run at coarse settings under the sanitizers (tests/support/

@@ -12,7 +12,9 @@ include(Catch)
 add_library(storesep_catch_main STATIC support/catch_main.cpp)
 # Catch2's own implementation (std::regex inside) trips GCC 12's -Wmaybe-uninitialized at -O1
 # with the sanitizers; it is third-party code, so that one warning is not an error there.
-set_source_files_properties(support/catch_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# It is compiled at -O0 (after the build type's flags, so it wins): Catch2's runner is not what
+# the tests measure (measured: 17.4 CPU-s at -O1, 12.9 at -O0).
+set_source_files_properties(support/catch_main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-O0")
 # The tests use the compiled-once form (storesep::compiled, include/storesep/core/config.hpp);
 # the header-only form is built by tests/consumer and the fuzz target.
 target_link_libraries(storesep_catch_main PUBLIC Catch2::Catch2 storesep::compiled storesep_warnings)
