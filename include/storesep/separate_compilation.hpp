@@ -25,6 +25,8 @@
 #include "storesep/aero/aircraft/impl/critical_mach.ipp"
 #include "storesep/aero/aircraft/impl/flowfield_grid.ipp"
 #include "storesep/aero/impl/store_path_samples.ipp"
+// aero/panel (src/aero_panel_*.cpp)
+#include "storesep/aero/panel/impl/influence.ipp"
 #include "storesep/geometry/impl/airfoil_section.ipp"
 #include "storesep/geometry/impl/body_of_revolution.ipp"
 #include "storesep/geometry/impl/carriage_clearance.ipp"

@@ -11,13 +11,27 @@
 /// and their gradients (velocities). A positive σ is an outflow; φ_μ jumps by +1 from the back
 /// (−n) side to the front (+n) side. On the panel's own plane inside its edges the functions
 /// return principal values: φ_μ = 0 (the limits are ±½) and the normal source velocity 0 (the
-/// limits are ±½): the caller adds the side it wants. Points on an edge are not evaluated.
+/// limits are ±½): the caller adds the side it wants. "On the plane" means |(P − c)·n| ≤
+/// 1e-12 (diameter + max|c_i|), the round-off of a point computed in another frame. On the plane
+/// outside the edges φ_μ and the normal source velocity are exactly 0. Points on an edge are not
+/// evaluated (the edge logarithm is infinite there).
 ///
-/// Near field: exact closed forms (Katz & Plotkin eqs. 10.89–10.90, 10.105, 10.107–10.109 with
-/// the Hess–Smith arctangent form of the solid angle). Far field, |P − c| > far_field_factor ×
-/// diameter: point source of strength A and point doublet A n at the centroid c (first term of
-/// the multipole expansion about c, whose dipole term vanishes); the switch distance and the
-/// error it costs are documented on `default_far_field_factor`.
+/// Near field: exact closed forms in the panel frame (l, m, n), per edge k from corner a to b
+/// with ξ, η the in-plane components of Q − P, r_k = |Q_k − P|, d the edge length,
+/// L_k = ln((r_a + r_b + d)/(r_a + r_b − d)) = ∫_edge ds/r:
+///   ∫ dS/r = Σ_k a_k L_k − z Ω  (a_k the distance of P's foot to the edge line, positive inside;
+///            Hess & Smith; Katz & Plotkin eq. 10.89),
+///   ∇φ_σ = (1/4π) (Σ ν_x L_k, Σ ν_y L_k, Ω)  (ν the edge's outward in-plane normal; K&P 10.90),
+///   Ω by the fan of triangles about P's foot (van Oosterom & Strackee 1983), one atan2 per panel,
+///   ∇φ_μ = the vortex ring of circulation −1 counter-clockwise about n (Biot–Savart of the edges;
+///   K&P §10.4.2 with this sign convention).
+/// Far field, |P − c| > far_field_factor × diameter: the multipole expansion about the centroid c
+/// to the quadrupole (the dipole term vanishes about c): point source A and point doublet A n
+/// plus the second moments' terms. The switch distance and its error are documented on
+/// `default_far_field_factor`.
+///
+/// Cost (x86-64, GCC 12 -O3, one core; benchmarks/aero_panel_kernel_bench.cpp): near-field
+/// potential_at ≈ 130 ns, velocity_at ≈ 160 ns; far field ≈ 10-35 ns.
 
 #include <Eigen/Core>
 #include <array>
@@ -37,10 +51,15 @@ struct panel_geometry {
   Eigen::Vector3d tangent_m = Eigen::Vector3d::UnitY();  ///< n × l
   double area = 0.0;
   double diameter = 0.0;  ///< twice the largest corner distance from the centroid
+  /// Second moments of area about the centroid in (l, m): (∫l² dS, ∫lm dS, ∫m² dS) [m⁴], for the
+  /// far field's quadrupole term (zero: the far field is the monopole alone).
+  Eigen::Vector3d second_moments = Eigen::Vector3d::Zero();
 
   /// A flat panel from 3 or 4 corners: a non-planar quadrilateral is projected onto its mean
   /// plane (normal along the cross product of the diagonals, through the corners' mean), as
-  /// Hess and Smith do; the centroid is the area centroid of the projected polygon.
+  /// Hess and Smith do; the centroid is the area centroid of the projected polygon, l the unit
+  /// direction of the first edge (corner 0 to 1), m = n × l. Throws invalid_input for a count
+  /// other than 3 or 4, non-finite corners or a zero or negative area about n.
   STORESEP_DECL static panel_geometry from_corners(const Eigen::Vector3d* corners, int count);
 };
 
@@ -54,10 +73,18 @@ struct velocity_influence {
   Eigen::Vector3d doublet = Eigen::Vector3d::Zero();  ///< ∇φ_μ per unit μ (a vortex ring)
 };
 
-/// The multipole switch distance in panel diameters.
+/// The multipole switch distance in panel diameters. At 5 diameters the monopole + quadrupole
+/// differs from the closed forms by at most (measured over 2,000 directions; square / slender
+/// 10:1 quad / triangle, tests/aero_panel/influence_test.cpp "the multipole switch"):
+///   φ_σ: 5.8e-6 / 1.9e-5 / 4.5e-5 relative;
+///   φ_μ: 2.9e-5 / 3.7e-5 / 9.9e-5 of A/(4πR²) (its largest value at that distance);
+///   ∇φ_σ: 2.9e-5 / 9.6e-5 / 1.8e-4 relative;  ∇φ_μ: 8.7e-5 / 1.5e-4 / 2.5e-4 of 2A/(4πR³).
+/// The error falls as (diameter/R)³ (triangle) to (diameter/R)⁴ (centro-symmetric quads); the
+/// monopole alone would cost 1e-3 to 1e-2 (20 to 300 times more) for the same work within 2×.
 inline constexpr double default_far_field_factor = 5.0;
 
-/// Potentials at `point` of panel `p` (exact inside far_field_factor × diameter, else multipole).
+/// Potentials at `point` of panel `p` (exact inside far_field_factor × diameter, else multipole;
+/// far_field_factor = ∞: always exact).
 STORESEP_DECL potential_influence potential_at(const panel_geometry& p, const Eigen::Vector3d& point,
                                                double far_field_factor = default_far_field_factor);
 
