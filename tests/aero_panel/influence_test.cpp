@@ -134,14 +134,14 @@ std::vector<named_panel> test_panels() {
 /// Field points at distances s × diameter for s in 0.05 … 20: above and below the centroid,
 /// oblique, off to the side in the plane, beside an edge, above the panel near an edge, beyond a
 /// corner.
-std::vector<Vector3d> field_points(const panel_geometry& p) {
+std::vector<Vector3d> field_points(const panel_geometry& p, std::vector<double> distances = {0.05, 0.2, 1.0, 3.0, 20.0}) {
   const Vector3d n = p.normal, l = p.tangent_l, m = p.tangent_m, c = p.centroid;
   const double d = p.diameter;
   const Vector3d edge_mid = 0.5 * (p.corners[0] + p.corners[1]);
   const Vector3d edge_out = (p.corners[1] - p.corners[0]).cross(n).normalized();  // in-plane, outward
   const Vector3d corner = p.corners[2], corner_out = (corner - c).normalized();
   std::vector<Vector3d> pts;
-  for (double s : {0.05, 0.2, 1.0, 3.0, 20.0}) {
+  for (double s : distances) {
     pts.push_back(c + s * d * n);
     pts.push_back(c - s * d * n);
     pts.push_back(c + s * d * (0.6 * l - 0.48 * m + 0.64 * n));
@@ -150,6 +150,8 @@ std::vector<Vector3d> field_points(const panel_geometry& p) {
     pts.push_back(edge_mid - 0.1 * d * edge_out + s * d * n);                // above, inside an edge
     pts.push_back(corner + s * d * (0.6 * corner_out + 0.8 * n));            // beyond a corner
     pts.push_back(corner + s * d * (0.8 * corner_out - 0.6 * n));
+    pts.push_back(corner + s * d * n);                                       // the foot on a corner
+    pts.push_back(edge_mid - s * d * n);                                     // the foot on an edge
   }
   return pts;
 }
@@ -240,13 +242,15 @@ TEST_CASE("panel geometry: frame, area, centroid, second moments; non-planar qua
 
 TEST_CASE("panel influence: closed forms against brute-force quadrature of the defining integrals",
           "[panel][influence][coarse_under_sanitizers]") {
-  // Reference: 48 × 48 cells of a 10 × 10 Gauss–Legendre rule (6 × 6 of 8 × 8 under the
-  // sanitizers, points ≥ 0.2 diameters only). The nearest point is 0.05 diameters from the
-  // panel, i.e. ≥ 2.4 cells away (the slender panel's long cells): the rule's error, checked
-  // below by halving the cells, is below 1e-12 of the values. The closed forms lose a few digits
+  // Reference: 48 × 48 cells of a 10 × 10 Gauss–Legendre rule (12 × 12 of 8 × 8 under the
+  // sanitizers, points ≥ 0.2 diameters away only). The nearest point is 0.05 diameters from
+  // the panel, ≥ 4.8 half-cells away (the slender panel's long cells): the rule's error,
+  // checked below by halving the cells, is below 1e-13 of the values. The closed forms lose a few digits
   // to cancellation near edges (r_a + r_b − d), hence the 1e-10 tolerance; the floor is the
   // field's size 20 diameters away (φ at a point on the plane off the panel is small, not zero).
-  const int sub = storesep::test::full_or_coarse(48, 6), order = storesep::test::full_or_coarse(10, 8);
+  const int sub = storesep::test::full_or_coarse(48, 12), order = storesep::test::full_or_coarse(10, 8);
+  const std::vector<double> distances = storesep::test::full_or_coarse(std::vector<double>{0.05, 0.2, 1.0, 3.0, 20.0},
+                                                                       std::vector<double>{0.2, 1.0, 20.0});
   const double tol = 1e-10;
   int points = 0;
   for (const auto& [name, p] : test_panels()) {
@@ -254,8 +258,7 @@ TEST_CASE("panel influence: closed forms against brute-force quadrature of the d
     const double R = 20.0 * p.diameter;
     const double floor_phi_s = inv_four_pi * p.area / R, floor_phi_d = inv_four_pi * p.area / (R * R);
     const double floor_v_s = floor_phi_d, floor_v_d = inv_four_pi * p.area / (R * R * R);
-    for (const Vector3d& P : field_points(p)) {
-      if (storesep::test::coarse_under_sanitizers && std::abs((P - p.centroid).norm()) < 0.3 * p.diameter) continue;
+    for (const Vector3d& P : field_points(p, distances)) {
       const reference ref = quadrature(p, P, sub, order);
       const potential_influence phi = potential_at(p, P, exact_only);
       const velocity_influence vel = velocity_at(p, P, exact_only);
@@ -267,7 +270,7 @@ TEST_CASE("panel influence: closed forms against brute-force quadrature of the d
       ++points;
     }
   }
-  CHECK(points >= storesep::test::full_or_coarse(5 * 40, 5 * 30));
+  CHECK(points == static_cast<int>(5 * 10 * distances.size()));
   if (!storesep::test::coarse_under_sanitizers) {
     // The reference's own convergence at the hardest point (0.05 diameters beside the slender
     // panel's edge): halving the cells changes it by < 1e-13 relative.
@@ -276,6 +279,75 @@ TEST_CASE("panel influence: closed forms against brute-force quadrature of the d
     const reference a = quadrature(p, P, 24, 10), b = quadrature(p, P, 48, 10);
     CHECK(std::abs(a.source - b.source) < 1e-13 * std::abs(b.source));
     CHECK((a.doublet_velocity - b.doublet_velocity).norm() < 1e-13 * b.doublet_velocity.norm());
+  }
+}
+
+TEST_CASE("panel influence: full precision within 1e-8 edge lengths of an edge", "[panel][influence]") {
+  // Reference: the unit square's integrals in closed form (the rectangle primitives, e.g.
+  // ∫∫ dx dy / r = X ln(Y + r) + Y ln(X + r) − z atan(XY/(z r)) at the corners; the tangential
+  // source velocity from ∫ dx / r = asinh; the ring by Biot–Savart with each edge's
+  // perpendicular foot exact), in long double. Points above and just inside the edge y = 0.
+  // The direct r_a + r_b − d would lose (edge length/distance)² × 1e-16: 1e-4 relative at 1e-6;
+  // the form the kernel uses keeps 1e-12 (the tolerance; measured < 1e-14).
+  using ld = long double;
+  const panel_geometry sq = make_panel({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+  for (const Vector3d& P : {Vector3d(0.5, 0, 1e-2), Vector3d(0.5, 0, 1e-4), Vector3d(0.5, 0, 1e-6),
+                            Vector3d(0.3, 0, 1e-8), Vector3d(0.5, 1e-7, 1e-7), Vector3d(0.4, -1e-7, -2e-7)}) {
+    const ld x = P.x(), y = P.y(), z = P.z();
+    auto corners_sum = [&](auto f) {
+      return f(1 - x, 1 - y) - f(0 - x, 1 - y) - f(1 - x, 0 - y) + f(0 - x, 0 - y);
+    };
+    const ld I = corners_sum([&](ld X, ld Y) {
+      const ld r = std::sqrt(X * X + Y * Y + z * z);
+      return X * std::log(Y + r) + Y * std::log(X + r) - z * std::atan(X * Y / (z * r));
+    });
+    const ld omega = corners_sum([&](ld X, ld Y) { return std::atan(X * Y / (z * std::sqrt(X * X + Y * Y + z * z))); });
+    // ∂I/∂y_P = ∫ dx (1/r|_{y_Q = 0} − 1/r|_{y_Q = 1}), ∫_0^1 dx/√((x − x_P)² + ρ²) = asinh((1 − x_P)/ρ) + asinh(x_P/ρ)
+    auto line = [&](ld t, ld rho) { return std::asinh((1 - t) / rho) + std::asinh(t / rho); };
+    const ld dIdy = line(x, std::sqrt(y * y + z * z)) - line(x, std::sqrt((1 - y) * (1 - y) + z * z));
+    const ld dIdx = line(y, std::sqrt(x * x + z * z)) - line(y, std::sqrt((1 - x) * (1 - x) + z * z));
+    Eigen::Matrix<ld, 3, 1> ring = Eigen::Matrix<ld, 3, 1>::Zero();
+    const Eigen::Matrix<ld, 3, 1> Pl = P.cast<ld>();
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Matrix<ld, 3, 1> A = sq.corners[static_cast<std::size_t>(k)].cast<ld>();
+      const Eigen::Matrix<ld, 3, 1> B = sq.corners[static_cast<std::size_t>((k + 1) % 4)].cast<ld>();
+      const Eigen::Matrix<ld, 3, 1> t = (B - A).normalized();
+      Eigen::Matrix<ld, 3, 1> rho = Pl - A;
+      rho -= rho.dot(t) * t;
+      rho[k % 2 == 0 ? 0 : 1] = 0;  // axis-aligned edge: the foot's along-edge offset is exactly 0
+      const ld cos_a = t.dot(Pl - A) / (Pl - A).norm(), cos_b = t.dot(Pl - B) / (Pl - B).norm();
+      ring += -(1 / (4 * std::numbers::pi_v<ld>)) * (cos_a - cos_b) / rho.squaredNorm() * t.cross(rho);
+    }
+    const potential_influence f = potential_at(sq, P);
+    const velocity_influence v = velocity_at(sq, P);
+    const ld k = 1 / (4 * std::numbers::pi_v<ld>);
+    const Vector3d source_velocity(static_cast<double>(-k * dIdx), static_cast<double>(-k * dIdy),
+                                   static_cast<double>(k * omega));
+    INFO("P = " << P.transpose());
+    CHECK(f.source == Approx(static_cast<double>(-k * I)).epsilon(1e-12));
+    CHECK(f.doublet == Approx(static_cast<double>(k * omega)).epsilon(1e-12));
+    CHECK((v.source - source_velocity).norm() < 1e-12 * source_velocity.norm());
+    CHECK((v.doublet - ring.cast<double>()).norm() < 1e-12 * static_cast<double>(ring.norm()));
+  }
+}
+
+TEST_CASE("panel influence: a quadrilateral with a collapsed edge is its triangle", "[panel][influence]") {
+  // A mesher may close a pole with quadrilaterals whose two corners coincide: the zero-length
+  // edge contributes nothing (no 0/0), the results are the triangle's to round-off.
+  const Vector3d a(0.1, 0.2, 0.3), b(1.2, 0.1, 0.2), c(0.4, 0.9, -0.1);
+  const panel_geometry tri = make_panel({a, b, c});
+  for (const auto& quad : {make_panel({a, b, c, a}), make_panel({a, b, b, c}), make_panel({a, a, b, c})}) {
+    CHECK(quad.area == Approx(tri.area).epsilon(1e-14));
+    CHECK((quad.centroid - tri.centroid).norm() < 1e-15);
+    CHECK((quad.normal - tri.normal).norm() < 1e-15);
+    for (const Vector3d& P : {Vector3d(0.5, 0.4, 0.5), Vector3d(tri.centroid), Vector3d(-1.0, 2.0, 0.3), Vector3d(5, 5, 5)}) {
+      const potential_influence fq = potential_at(quad, P, exact_only), ft = potential_at(tri, P, exact_only);
+      const velocity_influence vq = velocity_at(quad, P, exact_only), vt = velocity_at(tri, P, exact_only);
+      CHECK(fq.source == Approx(ft.source).epsilon(1e-13));
+      CHECK(fq.doublet == Approx(ft.doublet).epsilon(1e-13).margin(1e-15));
+      CHECK((vq.source - vt.source).norm() < 1e-13 * vt.source.norm());
+      CHECK((vq.doublet - vt.doublet).norm() < 1e-13 * vt.doublet.norm());
+    }
   }
 }
 

@@ -35,11 +35,16 @@ STORESEP_DECL panel_geometry panel_geometry::from_corners(const Eigen::Vector3d*
   for (int k = 0; k < count; ++k) mean += corners[k];
   mean /= count;
   for (int k = 0; k < count; ++k) p.corners[k] = corners[k] - (corners[k] - mean).dot(p.normal) * p.normal;
-  const Eigen::Vector3d first_edge = p.corners[1] - p.corners[0];
-  const double first_edge_length = first_edge.norm();
-  require(first_edge_length > 0.0, "panel_geometry.corners[1]", corners[1].transpose(),
-          "a corner distinct from corners[0]");
-  p.tangent_l = first_edge / first_edge_length;
+  // l along the first edge of non-zero length (a collapsed quadrilateral's first edge may be 0;
+  // the non-zero normal guarantees one).
+  for (int k = 0; k < count; ++k) {
+    const Eigen::Vector3d edge = p.corners[(k + 1) % count] - p.corners[k];
+    const double length = edge.norm();
+    if (length > 0.0) {
+      p.tangent_l = edge / length;
+      break;
+    }
+  }
   p.tangent_m = p.normal.cross(p.tangent_l);
   // Area and area centroid of the projected polygon (shoelace formulas) in (l, m) about the mean.
   std::array<double, 4> u{}, v{};
@@ -135,17 +140,44 @@ struct edge_sums {
   }
 };
 
-/// ln((r_a + r_b + d)/(r_a + r_b − d)) = ∫_edge ds / r (Hess & Smith; Katz & Plotkin eq. 10.89).
-inline double edge_log(double ra, double rb, double d) {
-  const double s = ra + rb;
-  return std::log((s + d) / (s - d));
+/// What the closed forms need of the edge from corner a to corner b, q_k = Q_k − P = (ξ_k, η_k, −z).
+struct edge_terms {
+  double dx = 0.0, dy = 0.0, d = 0.0;  ///< the edge's in-plane components and length
+  double C = 0.0;    ///< ξ_a η_b − η_a ξ_b: the normal component of q_a × q_b
+  double h = 0.0;    ///< r_a r_b + q_a·q_b = ((r_a + r_b)² − d²)/2
+  double den = 0.0;  ///< the solid-angle fan's denominator (r_a + |z|)(r_b + |z|) + ξ_a ξ_b + η_a η_b
+  double L = 0.0;    ///< ln((r_a + r_b + d)/(r_a + r_b − d)) = ∫_edge ds/r (Katz & Plotkin eq. 10.89)
+};
+
+/// The edge's terms; false for a collapsed edge (d = 0: a quadrilateral given with two equal
+/// corners), which adds nothing. h vanishes on the edge and carries the cancellation of
+/// r_a + r_b − d near it: for q_a·q_b < 0 (P's foot between the ends) it is formed as
+/// |q_a × q_b|²/(r_a r_b − q_a·q_b) = (z² d² + C²)/(r_a r_b − q_a·q_b), without cancellation,
+/// so the edge logarithm, the vortex segment and the fan keep their digits up to ~1e-8 edge
+/// lengths from the edge (the direct difference loses them as (d/distance)²).
+inline bool edge(const panel_local_point& q, int a, int b, double az, double z2, edge_terms& e) {
+  e.dx = q.xi[b] - q.xi[a];
+  e.dy = q.eta[b] - q.eta[a];
+  const double d2 = e.dx * e.dx + e.dy * e.dy;
+  if (d2 == 0.0) return false;
+  e.d = std::sqrt(d2);
+  e.C = q.xi[a] * q.eta[b] - q.eta[a] * q.xi[b];
+  const double dot = q.xi[a] * q.xi[b] + q.eta[a] * q.eta[b] + z2;  // q_a·q_b
+  const double rr = q.r[a] * q.r[b];
+  e.h = dot >= 0.0 ? rr + dot : (z2 * d2 + e.C * e.C) / (rr - dot);
+  const double s = q.r[a] + q.r[b];
+  e.den = e.h + az * s;
+  const double sd = s + e.d;
+  e.L = std::log(sd * sd / (2.0 * e.h));  // (s + d)/(s − d), s − d = 2h/(s + d)
+  return true;
 }
 
 }  // namespace detail
 
-// Flops per near-field call (quadrilateral; add/sub/mul counted one each): per corner 18 + 1 sqrt
-// (Q_k − P, two dot products, r_k); per edge 31 + 1 sqrt (edge length) + 2 divisions + 1 log;
-// set-up and the far-field test 20; one atan2. About 220 flops, 8 sqrt, 8 div, 4 log, 1 atan2.
+// Flops per near-field call (quadrilateral; add/sub/mul counted one each): per corner 18 + 1
+// sqrt (Q_k − P, two dot products, r_k); per edge 38 + 1 sqrt (edge length) + 2 divisions + 1
+// log (+ 5 flops and 1 division where P's foot lies between the edge's ends); set-up and the
+// far-field test 25; one atan2. About 250 flops, 8 sqrt, 8-12 div, 4 log, 1 atan2.
 // Far field: 30 flops (monopole) + 25 (quadrupole), 1 sqrt, 1 division.
 STORESEP_DECL potential_influence potential_at(const panel_geometry& p, const Eigen::Vector3d& point,
                                                double far_field_factor) {
@@ -167,19 +199,17 @@ STORESEP_DECL potential_influence potential_at(const panel_geometry& p, const Ei
   }
   const detail::panel_local_point q = detail::local_point(p, point);
   const int nc = p.corner_count;
-  const double az = std::abs(q.z);
+  const double az = std::abs(q.z), z2 = q.z * q.z;
   double sum_aL = 0.0;
   detail::edge_sums angle;
+  detail::edge_terms e;
   for (int a = 0; a < nc; ++a) {
     const int b = a + 1 == nc ? 0 : a + 1;
-    const double dx = q.xi[b] - q.xi[a], dy = q.eta[b] - q.eta[a];
-    const double d = std::sqrt(dx * dx + dy * dy);
+    if (!detail::edge(q, a, b, az, z2, e)) continue;
     // Distance from the foot of P to the edge's line, positive on the panel's side (ν = (dy, −dx)/d).
-    const double a_k = (dy * q.xi[a] - dx * q.eta[a]) / d;
-    sum_aL += a_k * detail::edge_log(q.r[a], q.r[b], d);
-    const double C = q.xi[a] * q.eta[b] - q.eta[a] * q.xi[b];
-    const double D = q.xi[a] * q.xi[b] + q.eta[a] * q.eta[b];
-    angle.add((q.r[a] + az) * (q.r[b] + az) + D, C);
+    const double a_k = (e.dy * q.xi[a] - e.dx * q.eta[a]) / e.d;
+    sum_aL += a_k * e.L;
+    angle.add(e.den, e.C);
   }
   const double omega = angle.solid_angle(q.z, q.plane_tolerance);
   // ∫ dS/r = Σ a_k L_k − z Ω (Hess & Smith; Katz & Plotkin eq. 10.89 with Ω for the arctangents).
@@ -189,8 +219,9 @@ STORESEP_DECL potential_influence potential_at(const panel_geometry& p, const Ei
 }
 
 // Flops per near-field call (quadrilateral): per corner 18 + 1 sqrt + 1 division (the shared
-// 1/r_k); per edge 48 + 1 sqrt + 3 divisions + 1 log; the rotation to the global frame 30;
-// set-up 20; one atan2. About 320 flops, 8 sqrt, 16 div, 4 log, 1 atan2.
+// 1/r_k); per edge 48 + 1 sqrt + 3 divisions + 1 log (+ 5 flops and 1 division where P's foot
+// lies between the edge's ends); the rotation to the global frame 30; set-up 25; one atan2.
+// About 320 flops, 8 sqrt, 16-20 div, 4 log, 1 atan2.
 STORESEP_DECL velocity_influence velocity_at(const panel_geometry& p, const Eigen::Vector3d& point,
                                              double far_field_factor) {
   const Eigen::Vector3d R = point - p.centroid;
@@ -223,23 +254,21 @@ STORESEP_DECL velocity_influence velocity_at(const panel_geometry& p, const Eige
   for (int k = 0; k < nc; ++k) inv_r[k] = 1.0 / q.r[k];
   double su = 0.0, sv = 0.0, du = 0.0, dv = 0.0, dw = 0.0;
   detail::edge_sums angle;
+  detail::edge_terms e;
   for (int a = 0; a < nc; ++a) {
     const int b = a + 1 == nc ? 0 : a + 1;
-    const double dx = q.xi[b] - q.xi[a], dy = q.eta[b] - q.eta[a];
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double L_over_d = detail::edge_log(q.r[a], q.r[b], d) / d;
+    if (!detail::edge(q, a, b, az, z2, e)) continue;
     // Source: ∂/∂x ∫dS/r = −Σ ν_x L_k (Green's theorem in the plane), ν = (dy, −dx)/d.
-    su += dy * L_over_d;
-    sv -= dx * L_over_d;
-    const double C = q.xi[a] * q.eta[b] - q.eta[a] * q.xi[b];
-    const double D = q.xi[a] * q.xi[b] + q.eta[a] * q.eta[b];
-    angle.add((q.r[a] + az) * (q.r[b] + az) + D, C);
+    const double L_over_d = e.L / e.d;
+    su += e.dy * L_over_d;
+    sv -= e.dx * L_over_d;
+    angle.add(e.den, e.C);
     // Doublet: the vortex ring, Biot–Savart of the edge a → b in the form
-    // (q_a × q_b)(r_a + r_b)/(r_a r_b (r_a r_b + q_a·q_b)), q_k = Q_k − P = (ξ_k, η_k, −z).
-    const double f = (inv_r[a] + inv_r[b]) / (q.r[a] * q.r[b] + D + z2);
-    du += z * dy * f;
-    dv -= z * dx * f;
-    dw += C * f;
+    // (q_a × q_b)(r_a + r_b)/(r_a r_b h), q_a × q_b = (z dy, −z dx, C), (r_a + r_b)/(r_a r_b) = 1/r_a + 1/r_b.
+    const double f = (inv_r[a] + inv_r[b]) / e.h;
+    du += z * e.dy * f;
+    dv -= z * e.dx * f;
+    dw += e.C * f;
   }
   const double omega = angle.solid_angle(z, q.plane_tolerance);
   out.source = detail::inv_four_pi * (su * p.tangent_l + sv * p.tangent_m + omega * p.normal);
