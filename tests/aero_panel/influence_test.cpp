@@ -84,14 +84,13 @@ reference quadrature(const panel_geometry& p, const Vector3d& P, int sub, int n)
 }
 
 /// Velocity of the vortex ring of circulation −1 along the corners (counter-clockwise about n):
-/// Biot–Savart, (Γ/4π) ∮ dl × (P − Q)/|P − Q|³, by 32 × 20-point Gauss–Legendre per edge.
-Vector3d ring_velocity(const panel_geometry& p, const Vector3d& P) {
+/// Biot–Savart, (Γ/4π) ∮ dl × (P − Q)/|P − Q|³, by cuts × 20-point Gauss–Legendre per edge.
+Vector3d ring_velocity(const panel_geometry& p, const Vector3d& P, int cuts) {
   const gauss_rule g(20);
   Vector3d v = Vector3d::Zero();
   for (int k = 0; k < p.corner_count; ++k) {
     const Vector3d A = p.corners[static_cast<std::size_t>(k)];
     const Vector3d B = p.corners[static_cast<std::size_t>((k + 1) % p.corner_count)];
-    constexpr int cuts = 32;
     for (int c = 0; c < cuts; ++c)
       for (std::size_t a = 0; a < g.x.size(); ++a) {
         const double t = (c + 0.5 * (g.x[a] + 1.0)) / cuts;
@@ -242,15 +241,15 @@ TEST_CASE("panel geometry: frame, area, centroid, second moments; non-planar qua
 
 TEST_CASE("panel influence: closed forms against brute-force quadrature of the defining integrals",
           "[panel][influence][coarse_under_sanitizers]") {
-  // Reference: 48 × 48 cells of a 10 × 10 Gauss–Legendre rule (12 × 12 of 8 × 8 under the
-  // sanitizers, points ≥ 0.2 diameters away only). The nearest point is 0.05 diameters from
-  // the panel, ≥ 4.8 half-cells away (the slender panel's long cells): the rule's error,
-  // checked below by halving the cells, is below 1e-13 of the values. The closed forms lose a few digits
-  // to cancellation near edges (r_a + r_b − d), hence the 1e-10 tolerance; the floor is the
-  // field's size 20 diameters away (φ at a point on the plane off the panel is small, not zero).
-  const int sub = storesep::test::full_or_coarse(48, 12), order = storesep::test::full_or_coarse(10, 8);
-  const std::vector<double> distances = storesep::test::full_or_coarse(std::vector<double>{0.05, 0.2, 1.0, 3.0, 20.0},
-                                                                       std::vector<double>{0.2, 1.0, 20.0});
+  // Reference: a 10 × 10 Gauss–Legendre rule on 48 × 48 cells for the points 0.05 diameters
+  // from the panel, 16 × 16 at 0.2, 6 × 6 beyond (under the sanitizers 4 × 4 cells of 8 × 8 at
+  // 1 diameter only): ≥ 4.8 half-cells between a point and the nearest cell (the slender
+  // panel's long cells), where the rule's error, checked below by halving the cells, is below
+  // 1e-13 of the values. The closed forms lose a few digits to round-off near edges and far
+  // away (Σ a_k L_k − zΩ cancels ~ distance/diameter), hence the 1e-10 tolerance; the floor is
+  // the field's size 20 diameters away (φ at a point on the plane off the panel is small).
+  const std::vector<double> distances =
+      storesep::test::full_or_coarse(std::vector<double>{0.05, 0.2, 1.0, 3.0, 20.0}, std::vector<double>{1.0});
   const double tol = 1e-10;
   int points = 0;
   for (const auto& [name, p] : test_panels()) {
@@ -258,16 +257,20 @@ TEST_CASE("panel influence: closed forms against brute-force quadrature of the d
     const double R = 20.0 * p.diameter;
     const double floor_phi_s = inv_four_pi * p.area / R, floor_phi_d = inv_four_pi * p.area / (R * R);
     const double floor_v_s = floor_phi_d, floor_v_d = inv_four_pi * p.area / (R * R * R);
-    for (const Vector3d& P : field_points(p, distances)) {
-      const reference ref = quadrature(p, P, sub, order);
-      const potential_influence phi = potential_at(p, P, exact_only);
-      const velocity_influence vel = velocity_at(p, P, exact_only);
-      INFO("P = " << P.transpose() << ", |P - c|/diameter = " << (P - p.centroid).norm() / p.diameter);
-      CHECK(close(phi.source, ref.source, tol, floor_phi_s));
-      CHECK(close(phi.doublet, ref.doublet, tol, floor_phi_d));
-      CHECK(close(vel.source, ref.source_velocity, tol, floor_v_s));
-      CHECK(close(vel.doublet, ref.doublet_velocity, tol, floor_v_d));
-      ++points;
+    for (double s : distances) {
+      const int sub = storesep::test::coarse_under_sanitizers ? 4 : s < 0.1 ? 48 : s < 0.5 ? 16 : 6;
+      const int order = storesep::test::full_or_coarse(10, 8);
+      for (const Vector3d& P : field_points(p, {s})) {
+        const reference ref = quadrature(p, P, sub, order);
+        const potential_influence phi = potential_at(p, P, exact_only);
+        const velocity_influence vel = velocity_at(p, P, exact_only);
+        INFO("P = " << P.transpose() << ", s = " << s);
+        CHECK(close(phi.source, ref.source, tol, floor_phi_s));
+        CHECK(close(phi.doublet, ref.doublet, tol, floor_phi_d));
+        CHECK(close(vel.source, ref.source_velocity, tol, floor_v_s));
+        CHECK(close(vel.doublet, ref.doublet_velocity, tol, floor_v_d));
+        ++points;
+      }
     }
   }
   CHECK(points == static_cast<int>(5 * 10 * distances.size()));
@@ -351,23 +354,29 @@ TEST_CASE("panel influence: a quadrilateral with a collapsed edge is its triangl
   }
 }
 
-TEST_CASE("panel influence: doublet velocity is the vortex ring's Biot-Savart velocity", "[panel][influence]") {
+TEST_CASE("panel influence: doublet velocity is the vortex ring's Biot-Savart velocity",
+          "[panel][influence][coarse_under_sanitizers]") {
   // Reference: Biot–Savart along the edges by quadrature (ring_velocity), circulation −1
   // counter-clockwise about n (a doublet panel is a vortex ring of Γ = −μ in this sign
-  // convention: on the axis its velocity points to −n like the point doublet's). 640 Gauss
-  // points per edge resolve 1/r² at ≥ 0.05 diameters to round-off: tolerance 1e-11.
+  // convention: on the axis its velocity points to −n like the point doublet's). 32 × 20 Gauss
+  // points per edge resolve 1/r² at ≥ 0.05 diameters to round-off: tolerance 1e-11 (8 × 20 at
+  // ≥ 0.2 diameters under the sanitizers).
+  const int cuts = storesep::test::full_or_coarse(32, 8);
+  const std::vector<double> distances = storesep::test::full_or_coarse(std::vector<double>{0.05, 0.2, 1.0, 3.0, 20.0},
+                                                                       std::vector<double>{0.2, 20.0});
   for (const auto& [name, p] : test_panels()) {
     INFO(name);
     const double floor = inv_four_pi * p.area / std::pow(20.0 * p.diameter, 3);
-    for (const Vector3d& P : field_points(p)) {
-      INFO("P = " << P.transpose() << " " << (velocity_at(p, P, exact_only).doublet - ring_velocity(p, P)).norm() / ring_velocity(p, P).norm());
-      CHECK(close(velocity_at(p, P, exact_only).doublet, ring_velocity(p, P), 1e-11, floor));
+    for (const Vector3d& P : field_points(p, distances)) {
+      const Vector3d ring = ring_velocity(p, P, cuts), kernel = velocity_at(p, P, exact_only).doublet;
+      INFO("P = " << P.transpose() << ", relative error " << (kernel - ring).norm() / ring.norm());
+      CHECK(close(kernel, ring, 1e-11, floor));
     }
     // In the panel's own plane, inside and outside (the principal value inside: the ring's
     // velocity is continuous across the panel).
     for (const Vector3d& P : {Vector3d(p.centroid), Vector3d(0.7 * p.centroid + 0.3 * p.corners[1]),
                               Vector3d(2.0 * p.corners[2] - p.centroid)})
-      CHECK(close(velocity_at(p, P, exact_only).doublet, ring_velocity(p, P), 1e-11, floor));
+      CHECK(close(velocity_at(p, P, exact_only).doublet, ring_velocity(p, P, 32), 1e-11, floor));
   }
 }
 
@@ -433,9 +442,9 @@ TEST_CASE("panel influence: exact values at a square's centroid and the limits o
 
 TEST_CASE("panel influence: Gauss's theorems on closed surfaces (solid angle, source flux)", "[panel][influence]") {
   // Σ_j φ_μ,j(P) = Ω_total/4π = −1 inside a closed surface with outward normals, 0 outside
-  // (Gauss's solid-angle theorem); exact to round-off with the closed forms (1e-12), to the
-  // multipole's error with the default switch (the panels' far-field errors add: 1e-4 of the
-  // largest term).
+  // (Gauss's solid-angle theorem); exact to round-off with the closed forms (1e-12, measured
+  // 9e-16), to the multipole's error with the default switch (each far panel's term ~1e-4 of
+  // A/(4πR²) off, summed over the far panels: 1e-6, measured 9e-8).
   const std::vector<panel_geometry> box = cube(1.0, 4), octa = octahedron(1.0);
   const std::vector<Vector3d> inside = {Vector3d(0, 0, 0), Vector3d(0.3, -0.2, 0.1), Vector3d(0.95, 0.1, -0.2),
                                         Vector3d(0.1, 0.05, -0.12)};
@@ -443,7 +452,7 @@ TEST_CASE("panel influence: Gauss's theorems on closed surfaces (solid angle, so
                                          Vector3d(30, -20, 10)};
   for (const auto* mesh : {&box, &octa})
     for (double factor : {exact_only, default_far_field_factor}) {
-      const double tol = factor == exact_only ? 1e-12 : 1e-4;
+      const double tol = factor == exact_only ? 1e-12 : 1e-6;
       for (const Vector3d& P : inside) {
         if (mesh == &octa && P.cwiseAbs().sum() >= 1.0) continue;
         double sum = 0.0;
@@ -461,7 +470,8 @@ TEST_CASE("panel influence: Gauss's theorems on closed surfaces (solid angle, so
     }
   // Source flux: a unit-σ panel inside the cube [−2, 2]³ emits its area A through it:
   // Σ_k ∫_{S_k} ∇φ_σ·n dS = A; a doublet panel emits nothing. Surface integral by 8 × 8 panels
-  // per face × 4 × 4 Gauss points (the integrand is smooth there, ≥ 1.5 away: error < 1e-7).
+  // per face × 4 × 4 Gauss points (the integrand is smooth there, ≥ 1.5 away: error < 1e-9,
+  // measured 6e-13).
   // The multipole field obeys the same theorem (its quadrupole term carries no flux).
   const panel_geometry src = test_panels()[1].panel;  // skewed quad at (0.7, −1.3, 2.1) + ...
   const std::vector<panel_geometry> outer = cube(2.0, 8, src.centroid);
@@ -480,8 +490,8 @@ TEST_CASE("panel influence: Gauss's theorems on closed surfaces (solid angle, so
         }
     }
     INFO("factor " << factor);
-    CHECK(flux_s == Approx(src.area).epsilon(1e-7));
-    CHECK(std::abs(flux_d) < 1e-7 * src.area);
+    CHECK(flux_s == Approx(src.area).epsilon(1e-9));
+    CHECK(std::abs(flux_d) < 1e-9 * src.area);
   }
 }
 
@@ -489,7 +499,7 @@ TEST_CASE("panel influence: the multipole switch costs the error the header stat
   // influence.hpp, default_far_field_factor: at 5 diameters from the centroid, over 2,000
   // directions, the monopole + quadrupole against the closed forms: |Δφ_σ| ≤ 1e-4 |φ_σ|,
   // |Δφ_μ| ≤ 2e-4 A/(4πR²), |Δ∇φ_σ| ≤ 4e-4 |∇φ_σ|, |Δ∇φ_μ| ≤ 4e-4 · 2A/(4πR³) (measured maxima
-  // 4.5e-5, 9.9e-5, 1.8e-4, 2.5e-4, the triangle's). The monopole alone is 20-300 × worse
+  // 4.5e-5, 9.6e-5, 1.8e-4, 2.4e-4, the triangle's). The monopole alone is 20-300 × worse
   // (checked: > 5e-4), so the quadrupole term is in use.
   for (const auto& [name, p] : test_panels()) {
     INFO(name);
@@ -522,8 +532,9 @@ TEST_CASE("panel influence: the multipole switch costs the error the header stat
   }
 }
 
-TEST_CASE("panel influence: repeated calls and threaded fills are bit-identical", "[panel][influence]") {
-  const std::vector<panel_geometry> box = cube(1.0, 6);
+TEST_CASE("panel influence: repeated calls and threaded fills are bit-identical",
+          "[panel][influence][coarse_under_sanitizers]") {
+  const std::vector<panel_geometry> box = cube(1.0, storesep::test::full_or_coarse(6, 3));
   const auto n = static_cast<std::ptrdiff_t>(box.size());
   auto fill = [&](int threads) {
     Eigen::MatrixXd A(n, n), B(n, n);
@@ -545,8 +556,8 @@ TEST_CASE("panel influence: repeated calls and threaded fills are bit-identical"
   CHECK((one.second.array() == again.second.array()).all());
   CHECK(one.first.allFinite());
   // The rows sum to −½ at each collocation point (principal value −1 + ½ of the own panel's
-  // ±½ not added): Gauss's theorem again, on the fill.
-  CHECK((one.first.rowwise().sum().array() + 0.5).abs().maxCoeff() < 1e-4);
+  // ±½ not added): Gauss's theorem again, on the fill (multipole error: 1e-5, measured 6e-7).
+  CHECK((one.first.rowwise().sum().array() + 0.5).abs().maxCoeff() < 1e-5);
 }
 
 }  // namespace STORESEP_UNITY_ID

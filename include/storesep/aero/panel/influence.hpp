@@ -33,8 +33,10 @@
 /// plus the second moments' terms. The switch distance and its error are documented on
 /// `default_far_field_factor`.
 ///
-/// Cost (x86-64, GCC 12 -O3, one core; benchmarks/aero_panel_kernel_bench.cpp): near-field
-/// potential_at ≈ 130 ns, velocity_at ≈ 160 ns; far field ≈ 10-35 ns.
+/// Cost (benchmarks/aero_panel_kernel_bench.cpp, GCC 12 -O3, one core of a 2.1 GHz Xeon, CPU
+/// time): near field potential_at ≈ 75 ns, velocity_at ≈ 95 ns (the 4 logarithms are 2/3 of it);
+/// far field ≈ 7 ns and 15 ns; a 3,000-panel potential matrix pair (9e6 calls, 7 % near)
+/// ≈ 0.2 s on one core.
 
 #include <Eigen/Core>
 #include <array>
@@ -80,11 +82,12 @@ struct velocity_influence {
 /// The multipole switch distance in panel diameters. At 5 diameters the monopole + quadrupole
 /// differs from the closed forms by at most (measured over 2,000 directions; square / slender
 /// 10:1 quad / triangle, tests/aero_panel/influence_test.cpp "the multipole switch"):
-///   φ_σ: 5.8e-6 / 1.9e-5 / 4.5e-5 relative;
-///   φ_μ: 2.9e-5 / 3.7e-5 / 9.9e-5 of A/(4πR²) (its largest value at that distance);
-///   ∇φ_σ: 2.9e-5 / 9.6e-5 / 1.8e-4 relative;  ∇φ_μ: 8.7e-5 / 1.5e-4 / 2.5e-4 of 2A/(4πR³).
-/// The error falls as (diameter/R)³ (triangle) to (diameter/R)⁴ (centro-symmetric quads); the
-/// monopole alone would cost 1e-3 to 1e-2 (20 to 300 times more) for the same work within 2×.
+///   φ_σ: 5.5e-6 / 1.9e-5 / 4.5e-5 relative;
+///   φ_μ: 2.0e-5 / 4.0e-5 / 9.6e-5 of A/(4πR²) (its largest value at that distance);
+///   ∇φ_σ: 2.8e-5 / 9.5e-5 / 1.8e-4 relative;  ∇φ_μ: 7.1e-5 / 1.5e-4 / 2.4e-4 of 2A/(4πR³).
+/// The error falls as (diameter/R)³ (triangle) to (diameter/R)⁴ (centro-symmetric quads). The
+/// monopole alone errs by 1e-3 to 3e-3 in φ_σ there (20 to 300 times more) and would save only
+/// the quadrupole's ~25 flops per call.
 inline constexpr double default_far_field_factor = 5.0;
 
 /// Potentials at `point` of panel `p` (exact inside far_field_factor × diameter, else multipole;
