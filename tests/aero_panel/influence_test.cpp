@@ -425,10 +425,11 @@ TEST_CASE("panel influence: exact values at a square's centroid and the limits o
     }
     // On the plane outside the panel (up to round-off: the header's plane tolerance): φ_μ = 0
     // exactly and the source's normal velocity 0 (the solid angle is zero there).
-    for (double s : {0.75, 1.5, 4.0}) {
+    for (double s : {0.75, 1.5, 4.0, 8.0, 30.0}) {  // near field and multipole
       const Vector3d outside = p.centroid + s * p.diameter * (0.8 * p.tangent_l + 0.6 * p.tangent_m);
       CHECK(potential_at(p, outside, exact_only).doublet == 0.0);
-      const Vector3d v = velocity_at(p, outside, exact_only).source;
+      CHECK(potential_at(p, outside).doublet == 0.0);
+      const Vector3d v = velocity_at(p, outside).source;
       CHECK(std::abs(v.dot(p.normal)) <= 1e-15 * v.norm());
     }
   }

@@ -13,8 +13,9 @@
 /// return principal values: φ_μ = 0 (the limits are ±½) and the normal source velocity 0 (the
 /// limits are ±½): the caller adds the side it wants. "On the plane" means |(P − c)·n| ≤
 /// 1e-12 (diameter + max|c_i|), the round-off of a point computed in another frame. On the plane
-/// outside the edges φ_μ and the normal source velocity are exactly 0. Points on an edge are not
-/// evaluated (the edge logarithm is infinite there).
+/// outside the edges φ_μ is exactly 0 and the normal source velocity 0 (exactly in the panel
+/// frame; its global components carry the frame's round-off). Points on an edge are not evaluated
+/// (the edge logarithm is infinite there).
 ///
 /// Near field: exact closed forms in the panel frame (l, m, n), per edge k from corner a to b
 /// with ξ, η the in-plane components of Q − P, r_k = |Q_k − P|, d the edge length,

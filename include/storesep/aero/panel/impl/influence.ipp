@@ -85,7 +85,7 @@ STORESEP_DECL panel_geometry panel_geometry::from_corners(const Eigen::Vector3d*
   return p;
 }
 
-namespace detail {
+namespace detail::influence_kernel {
 
 inline constexpr double inv_four_pi = 0.25 * std::numbers::inv_pi;
 
@@ -102,6 +102,12 @@ struct panel_local_point {
 /// collocation point of the Göthert-stretched mesh) that must still get the principal value.
 inline double on_plane_tolerance(const panel_geometry& p) {
   return 1e-12 * (p.diameter + p.centroid.cwiseAbs().maxCoeff());
+}
+
+/// (P − c)·n, or exactly 0 within the plane tolerance (the far field's on-plane φ_μ = 0).
+inline double off_plane(const panel_geometry& p, const Eigen::Vector3d& R) {
+  const double z = R.dot(p.normal);
+  return std::abs(z) <= on_plane_tolerance(p) ? 0.0 : z;
 }
 
 inline panel_local_point local_point(const panel_geometry& p, const Eigen::Vector3d& point) {
@@ -172,7 +178,7 @@ inline bool edge(const panel_local_point& q, int a, int b, double az, double z2,
   return true;
 }
 
-}  // namespace detail
+}  // namespace detail::influence_kernel
 
 // Flops per near-field call (quadrilateral; add/sub/mul counted one each): per corner 18 + 1
 // sqrt (Q_k − P, two dot products, r_k); per edge 38 + 1 sqrt (edge length) + 2 divisions + 1
@@ -181,31 +187,32 @@ inline bool edge(const panel_local_point& q, int a, int b, double az, double z2,
 // Far field: 30 flops (monopole) + 25 (quadrupole), 1 sqrt, 1 division.
 STORESEP_DECL potential_influence potential_at(const panel_geometry& p, const Eigen::Vector3d& point,
                                                double far_field_factor) {
+  namespace kernel = detail::influence_kernel;
   const Eigen::Vector3d R = point - p.centroid;
   const double R2 = R.squaredNorm();
   const double reach = far_field_factor * p.diameter;
   potential_influence out;
   if (R2 > reach * reach) {
     // Multipole about the centroid: monopole + quadrupole (the dipole vanishes about c).
-    const double X = R.dot(p.tangent_l), Y = R.dot(p.tangent_m), Z = R.dot(p.normal);
+    const double X = R.dot(p.tangent_l), Y = R.dot(p.tangent_m), Z = kernel::off_plane(p, R);
     const double inv_R = 1.0 / std::sqrt(R2), inv_R2 = inv_R * inv_R;
     const double inv_R3 = inv_R * inv_R2, inv_R5 = inv_R3 * inv_R2;
     const Eigen::Vector3d& I = p.second_moments;
     const double q = X * X * I.x() + 2.0 * X * Y * I.y() + Y * Y * I.z();
     const double T = I.x() + I.z();
-    out.source = -detail::inv_four_pi * (p.area * inv_R + 0.5 * (3.0 * q - R2 * T) * inv_R5);
-    out.doublet = detail::inv_four_pi * Z * inv_R3 * (p.area + 0.5 * (15.0 * q - 3.0 * R2 * T) * inv_R2 * inv_R2);
+    out.source = -kernel::inv_four_pi * (p.area * inv_R + 0.5 * (3.0 * q - R2 * T) * inv_R5);
+    out.doublet = kernel::inv_four_pi * Z * inv_R3 * (p.area + 0.5 * (15.0 * q - 3.0 * R2 * T) * inv_R2 * inv_R2);
     return out;
   }
-  const detail::panel_local_point q = detail::local_point(p, point);
+  const kernel::panel_local_point q = kernel::local_point(p, point);
   const int nc = p.corner_count;
   const double az = std::abs(q.z), z2 = q.z * q.z;
   double sum_aL = 0.0;
-  detail::edge_sums angle;
-  detail::edge_terms e;
+  kernel::edge_sums angle;
+  kernel::edge_terms e;
   for (int a = 0; a < nc; ++a) {
     const int b = a + 1 == nc ? 0 : a + 1;
-    if (!detail::edge(q, a, b, az, z2, e)) continue;
+    if (!kernel::edge(q, a, b, az, z2, e)) continue;
     // Distance from the foot of P to the edge's line, positive on the panel's side (ν = (dy, −dx)/d).
     const double a_k = (e.dy * q.xi[a] - e.dx * q.eta[a]) / e.d;
     sum_aL += a_k * e.L;
@@ -213,8 +220,8 @@ STORESEP_DECL potential_influence potential_at(const panel_geometry& p, const Ei
   }
   const double omega = angle.solid_angle(q.z, q.plane_tolerance);
   // ∫ dS/r = Σ a_k L_k − z Ω (Hess & Smith; Katz & Plotkin eq. 10.89 with Ω for the arctangents).
-  out.source = -detail::inv_four_pi * (sum_aL - q.z * omega);
-  out.doublet = detail::inv_four_pi * omega;
+  out.source = -kernel::inv_four_pi * (sum_aL - q.z * omega);
+  out.doublet = kernel::inv_four_pi * omega;
   return out;
 }
 
@@ -224,12 +231,13 @@ STORESEP_DECL potential_influence potential_at(const panel_geometry& p, const Ei
 // About 320 flops, 8 sqrt, 16-20 div, 4 log, 1 atan2.
 STORESEP_DECL velocity_influence velocity_at(const panel_geometry& p, const Eigen::Vector3d& point,
                                              double far_field_factor) {
+  namespace kernel = detail::influence_kernel;
   const Eigen::Vector3d R = point - p.centroid;
   const double R2 = R.squaredNorm();
   const double reach = far_field_factor * p.diameter;
   velocity_influence out;
   if (R2 > reach * reach) {
-    const double X = R.dot(p.tangent_l), Y = R.dot(p.tangent_m), Z = R.dot(p.normal);
+    const double X = R.dot(p.tangent_l), Y = R.dot(p.tangent_m), Z = kernel::off_plane(p, R);
     const double inv_R = 1.0 / std::sqrt(R2), inv_R2 = inv_R * inv_R;
     const double inv_R3 = inv_R * inv_R2, inv_R5 = inv_R3 * inv_R2, inv_R7 = inv_R5 * inv_R2;
     const Eigen::Vector3d& I = p.second_moments;
@@ -243,21 +251,21 @@ STORESEP_DECL velocity_influence velocity_at(const panel_geometry& p, const Eige
     const double g = p.area * inv_R3 + 0.5 * d_quad * inv_R7;
     const Eigen::Vector3d grad_g =
         (-3.0 * p.area * inv_R5 - 3.0 * T * inv_R7 - 3.5 * d_quad * inv_R7 * inv_R2) * R + 15.0 * inv_R7 * IR;
-    out.source = -detail::inv_four_pi * grad_s;
-    out.doublet = detail::inv_four_pi * (g * p.normal + Z * grad_g);
+    out.source = -kernel::inv_four_pi * grad_s;
+    out.doublet = kernel::inv_four_pi * (g * p.normal + Z * grad_g);
     return out;
   }
-  const detail::panel_local_point q = detail::local_point(p, point);
+  const kernel::panel_local_point q = kernel::local_point(p, point);
   const int nc = p.corner_count;
   const double z = q.z, az = std::abs(z), z2 = z * z;
   std::array<double, 4> inv_r{};
   for (int k = 0; k < nc; ++k) inv_r[k] = 1.0 / q.r[k];
   double su = 0.0, sv = 0.0, du = 0.0, dv = 0.0, dw = 0.0;
-  detail::edge_sums angle;
-  detail::edge_terms e;
+  kernel::edge_sums angle;
+  kernel::edge_terms e;
   for (int a = 0; a < nc; ++a) {
     const int b = a + 1 == nc ? 0 : a + 1;
-    if (!detail::edge(q, a, b, az, z2, e)) continue;
+    if (!kernel::edge(q, a, b, az, z2, e)) continue;
     // Source: ∂/∂x ∫dS/r = −Σ ν_x L_k (Green's theorem in the plane), ν = (dy, −dx)/d.
     const double L_over_d = e.L / e.d;
     su += e.dy * L_over_d;
@@ -271,8 +279,8 @@ STORESEP_DECL velocity_influence velocity_at(const panel_geometry& p, const Eige
     dw += e.C * f;
   }
   const double omega = angle.solid_angle(z, q.plane_tolerance);
-  out.source = detail::inv_four_pi * (su * p.tangent_l + sv * p.tangent_m + omega * p.normal);
-  out.doublet = -detail::inv_four_pi * (du * p.tangent_l + dv * p.tangent_m + dw * p.normal);
+  out.source = kernel::inv_four_pi * (su * p.tangent_l + sv * p.tangent_m + omega * p.normal);
+  out.doublet = -kernel::inv_four_pi * (du * p.tangent_l + dv * p.tangent_m + dw * p.normal);
   return out;
 }
 
