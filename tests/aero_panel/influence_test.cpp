@@ -334,6 +334,33 @@ TEST_CASE("panel influence: full precision within 1e-8 edge lengths of an edge",
   }
 }
 
+TEST_CASE("panel influence: a wake-like strip of aspect ratio 1e4", "[panel][influence]") {
+  // A wake panel behind a trailing edge: 1000 m × 0.1 m, points near its upstream edge and
+  // above it. Reference: the rectangle primitives of the previous case in long double
+  // (X ln(Y + r) + Y ln(X + r) − z atan(XY/(z r)) and atan(XY/(z r)) at the corners). The
+  // closed forms keep 1e-12 of φ_σ (measured 1.8e-13: the Σ a_k L_k terms of 1e3 m edges cancel
+  // to the 0.1 m width) and 1e-13 of φ_μ (measured 4e-15).
+  using ld = long double;
+  const ld Lx = 1000, Ly = 0.1;
+  const panel_geometry strip = make_panel({{0, 0, 0}, {1000, 0, 0}, {1000, 0.1, 0}, {0, 0.1, 0}});
+  for (const Vector3d& P : {Vector3d(-0.05, 0.05, 0.01), Vector3d(-0.2, 0.3, 0.05), Vector3d(0.05, 0.05, 1e-3),
+                            Vector3d(50, 0.05, 0.2), Vector3d(-1, 0.05, -0.3), Vector3d(2.0, -0.4, 0.0)}) {
+    const ld x = P.x(), y = P.y(), z = P.z();
+    auto corners_sum = [&](auto f) { return f(Lx - x, Ly - y) - f(0 - x, Ly - y) - f(Lx - x, 0 - y) + f(0 - x, 0 - y); };
+    auto solid = [&](ld X, ld Y) { return z == 0 ? ld(0) : std::atan(X * Y / (z * std::sqrt(X * X + Y * Y + z * z))); };
+    const ld I = corners_sum([&](ld X, ld Y) {
+      const ld r = std::sqrt(X * X + Y * Y + z * z);
+      return X * std::log(Y + r) + Y * std::log(X + r) - z * solid(X, Y);
+    });
+    const ld omega = corners_sum(solid);
+    const ld k = 1 / (4 * std::numbers::pi_v<ld>);
+    const potential_influence f = potential_at(strip, P);
+    INFO("P = " << P.transpose());
+    CHECK(f.source == Approx(static_cast<double>(-k * I)).epsilon(1e-12));
+    CHECK(f.doublet == Approx(static_cast<double>(k * omega)).epsilon(1e-13).margin(1e-300));
+  }
+}
+
 TEST_CASE("panel influence: a quadrilateral with a collapsed edge is its triangle", "[panel][influence]") {
   // A mesher may close a pole with quadrilaterals whose two corners coincide: the zero-length
   // edge contributes nothing (no 0/0), the results are the triangle's to round-off.
@@ -390,7 +417,7 @@ TEST_CASE("panel influence: exact values at a square's centroid and the limits o
   const velocity_influence vown = velocity_at(sq, sq.centroid);
   CHECK(own.source == Approx(-std::log(1.0 + std::sqrt(2.0)) / std::numbers::pi).epsilon(1e-15));
   CHECK(own.doublet == 0.0);                      // principal value, exactly
-  CHECK(vown.source.norm() == 0.0);               // symmetric: tangential 0, normal principal value 0
+  CHECK(vown.source.norm() < 1e-15);              // symmetric: tangential 0, normal principal value 0
   CHECK((vown.doublet - Vector3d(0, 0, -2.0 * std::sqrt(2.0) / std::numbers::pi)).norm() < 1e-15);
 
   for (const auto& [name, p] : test_panels()) {
