@@ -3,11 +3,15 @@
 // matrix pair (doublet and source potentials at the centroids) through parallel_for.
 //
 // Work per call (counted in impl/influence.ipp): near-field potential_at ≈ 220 flops + 8 sqrt +
-// 8 div + 4 log + 1 atan2 for a quadrilateral, velocity_at ≈ 320 flops + 8 sqrt + 16 div + 4 log
-// + 1 atan2; far field 55 flops (potential) or ≈ 110 (velocity) + 1 sqrt + 1 div. At 3 GHz with
-// ~15-25 cycles per log/atan2/sqrt/div latency the transcendental part alone is ~100 ns, so the
-// near-field calls run within ~1.5× of their library-call floor; the far field within ~2× of
-// its sqrt-and-division floor. items_per_second: calls (matrix entries) per second.
+// 8 div + 4 log + 1 atan2 for a quadrilateral, velocity_at ≈ 280 flops + 8 sqrt + 16 div + 4 log
+// + 1 atan2; far field ≈ 55 flops (potential) or ≈ 110 (velocity) + 1 sqrt + 1 div.
+// How close to the floor (2.1 GHz Xeon, one core, CPU time; the machine was shared, ±30 %):
+// near potential_at ≈ 75-85 ns, of which the 4 glibc log and the atan2 are ≈ 50 ns (measured by
+// removing them) and the rest ≈ 220 flops + 16 sqrt/div ≈ 60-70 cycles: within ~1.3× of that
+// floor. Far field ≈ 7-9 ns (potential), 15 ns (velocity): the sqrt + division latency (≈ 40
+// cycles) is most of it. The 3,000-panel fill (7 % near) ≈ 0.2 s on one core when the machine is
+// quiet (≈ 20 ns per entry, the 144 MB of matrix writes included). items_per_second: calls
+// (matrix entries) per second.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>

@@ -35,9 +35,9 @@
 /// `default_far_field_factor`.
 ///
 /// Cost (benchmarks/aero_panel_kernel_bench.cpp, GCC 12 -O3, one core of a 2.1 GHz Xeon, CPU
-/// time): near field potential_at ≈ 75 ns, velocity_at ≈ 95 ns (the 4 logarithms are 2/3 of it);
-/// far field ≈ 7 ns and 15 ns; a 3,000-panel potential matrix pair (9e6 calls, 7 % near)
-/// ≈ 0.2 s on one core.
+/// time; the machine was shared, so ±50 %): near field potential_at ≈ 80 ns, velocity_at ≈ 100 ns
+/// (the 4 logarithms and the atan2 are 2/3 of it); far field ≈ 7 ns and 15 ns; a 3,000-panel
+/// potential matrix pair (9e6 calls, 7 % near) 0.2 s (quiet) to 0.7 s (loaded) on one core.
 
 #include <Eigen/Core>
 #include <array>

@@ -180,10 +180,10 @@ inline bool edge(const panel_local_point& q, int a, int b, double az, double z2,
 
 }  // namespace detail::influence_kernel
 
-// Flops per near-field call (quadrilateral; add/sub/mul counted one each): per corner 18 + 1
-// sqrt (Q_k − P, two dot products, r_k); per edge 38 + 1 sqrt (edge length) + 2 divisions + 1
+// Flops per near-field call (quadrilateral; add/sub/mul counted one each): per corner 17 + 1
+// sqrt (Q_k − P, two dot products, r_k); per edge 31 + 1 sqrt (edge length) + 2 divisions + 1
 // log (+ 5 flops and 1 division where P's foot lies between the edge's ends); set-up and the
-// far-field test 25; one atan2. About 250 flops, 8 sqrt, 8-12 div, 4 log, 1 atan2.
+// far-field test 25; one atan2. About 220 flops, 8 sqrt, 8-12 div, 4 log, 1 atan2.
 // Far field: 30 flops (monopole) + 25 (quadrupole), 1 sqrt, 1 division.
 STORESEP_DECL potential_influence potential_at(const panel_geometry& p, const Eigen::Vector3d& point,
                                                double far_field_factor) {
@@ -225,10 +225,10 @@ STORESEP_DECL potential_influence potential_at(const panel_geometry& p, const Ei
   return out;
 }
 
-// Flops per near-field call (quadrilateral): per corner 18 + 1 sqrt + 1 division (the shared
-// 1/r_k); per edge 48 + 1 sqrt + 3 divisions + 1 log (+ 5 flops and 1 division where P's foot
-// lies between the edge's ends); the rotation to the global frame 30; set-up 25; one atan2.
-// About 320 flops, 8 sqrt, 16-20 div, 4 log, 1 atan2.
+// Flops per near-field call (quadrilateral): per corner 17 + 1 sqrt + 1 division (the shared
+// 1/r_k); per edge 37 + 1 sqrt + 3 divisions + 1 log (+ 5 flops and 1 division where P's foot
+// lies between the edge's ends); set-up 25; the rotation of both vectors to the global frame
+// 36. About 280 flops, 8 sqrt, 16-20 div, 4 log, 1 atan2. Far field ≈ 110 flops, 1 sqrt, 1 div.
 STORESEP_DECL velocity_influence velocity_at(const panel_geometry& p, const Eigen::Vector3d& point,
                                              double far_field_factor) {
   namespace kernel = detail::influence_kernel;
