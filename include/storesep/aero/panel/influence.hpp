@@ -27,7 +27,7 @@
 ///   ∇φ_μ = the vortex ring of circulation −1 counter-clockwise about n (Biot–Savart of the edges;
 ///   K&P §10.4.2 with this sign convention).
 /// Near an edge r_a + r_b − d and the vortex segment's r_a r_b + q_a·q_b are formed from
-/// |q_a × q_b|² without cancellation: full precision (1e-12 measured) down to 1e-8 edge lengths
+/// |q_a × q_b|² without cancellation: full precision (measured ≤ 2e-14) down to 1e-8 edge lengths
 /// from an edge, where the textbook difference would have lost all digits.
 /// Far field, |P − c| > far_field_factor × diameter: the multipole expansion about the centroid c
 /// to the quadrupole (the dipole term vanishes about c): point source A and point doublet A n
