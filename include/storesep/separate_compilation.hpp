@@ -33,6 +33,10 @@
 #include "storesep/geometry/impl/lifting_surface.ipp"
 #include "storesep/geometry/impl/placed_body.ipp"
 #include "storesep/geometry/impl/store_geometry.ipp"
+// aero/panel (the panel method's paneling, mesh checks; its VTK surface writer)
+#include "storesep/aero/panel/impl/paneling.ipp"
+#include "storesep/aero/panel/impl/mesh_checks.ipp"
+#include "storesep/io/output/impl/vtk_surface.ipp"
 // io (compiled-io)
 #include "storesep/io/case_file/impl/units_spec.ipp"
 #include "storesep/io/case_file/impl/csv.ipp"

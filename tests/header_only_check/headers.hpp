@@ -30,6 +30,10 @@
 #include "storesep/geometry/store_geometry.hpp"
 #include "storesep/aero/store_path_samples.hpp"
 
+// aero/panel
+#include "storesep/aero/panel/mesh_checks.hpp"
+#include "storesep/aero/panel/paneling.hpp"
+#include "storesep/io/output/vtk_surface.hpp"
 // io (compiled-io); not io/case_file/registry.hpp: in the header-only form it instantiates all
 // 47 integrator x controller simulators in each translation unit.
 #include "storesep/io/case_file/build.hpp"
