@@ -8,6 +8,7 @@
 
 #include "support/helpers.hpp"
 
+#include "storesep/aero/panel/influence.hpp"
 #include "storesep/aero/panel/mesh_checks.hpp"
 #include "storesep/aero/panel/paneling.hpp"
 
@@ -106,6 +107,27 @@ TEST_CASE("Mesh checks: a flipped face, a hole, a degenerate panel and wrong nei
   compute_neighbours(te);
   REQUIRE_NOTHROW(validate_mesh(te, "m"));
   CHECK(te.neighbours[0][0] == -1);  // the cut: no neighbour across the trailing edge
+}
+
+TEST_CASE("panel_geometries: the kernel's flat panels carry the mesh's vector areas", "[panel][mesh]") {
+  // A warped wing mesh (non-planar quads): |S| and S/|S| are the projected panel's area and
+  // normal (mesh_checks.hpp), so Σ area n over the kernel's panels closes like Σ S.
+  const geometry::lifting_surface w = geometry::lifting_surface::trapezoidal_wing(
+      "wing", Eigen::Vector3d::Zero(), 2.0, 0.8, 3.0, 0.5, 0.1, geometry::airfoil_section::naca_64a(0.1), false);
+  const surface_mesh m = mesh_lifting_surface(w, surface_paneling{});
+  const std::vector<panel_geometry> g = panel_geometries(m);
+  REQUIRE(g.size() == m.panel_count());
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double area = 0.0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const Eigen::Vector3d S = vector_area(m, static_cast<int>(i));
+    CHECK(g[i].area == Approx(S.norm()).epsilon(1e-12));
+    CHECK((g[i].normal - S.normalized()).norm() < 1e-12);
+    CHECK(g[i].corner_count == (m.panels[i][3] < 0 ? 3 : 4));
+    sum += g[i].area * g[i].normal;
+    area += g[i].area;
+  }
+  CHECK(sum.norm() / area < 1e-12);
 }
 
 }  // namespace STORESEP_UNITY_ID

@@ -60,6 +60,7 @@
 #include <vector>
 
 #include "storesep/aero/aircraft/aircraft_configuration.hpp"
+#include "storesep/aero/panel/influence.hpp"
 #include "storesep/aero/panel/surface_mesh.hpp"
 #include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
@@ -68,8 +69,6 @@
 #include "storesep/geometry/store_geometry.hpp"
 
 namespace storesep::aero::panel {
-
-struct panel_geometry;  // influence.hpp
 
 /// Limits on the panel counts (a dense panel method: memory ∝ N²).
 inline constexpr int max_axial_panels = 2000;

@@ -4,6 +4,8 @@
 
 #include "storesep/aero/panel/paneling.hpp"
 
+#include "storesep/aero/panel/influence.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -764,6 +766,18 @@ STORESEP_DECL surface_mesh placed(const surface_mesh& store_B, const Eigen::Matr
   surface_mesh m = store_B;
   for (auto& v : m.vertices) v = cg_A + R_AB * v;
   return m;
+}
+
+STORESEP_DECL std::vector<panel_geometry> panel_geometries(const surface_mesh& mesh) {
+  std::vector<panel_geometry> out;
+  out.reserve(mesh.panels.size());
+  for (const auto& p : mesh.panels) {
+    const int n = p[3] < 0 ? 3 : 4;
+    Eigen::Vector3d c[4];
+    for (int k = 0; k < n; ++k) c[k] = mesh.vertices[static_cast<std::size_t>(p[static_cast<std::size_t>(k)])];
+    out.push_back(panel_geometry::from_corners(c, n));
+  }
+  return out;
 }
 
 STORESEP_DECL void compute_neighbours(surface_mesh& mesh) {
