@@ -347,6 +347,70 @@ TEST_CASE("append, placed and the store in A axes", "[panel][mesh]") {
   CHECK(enclosed_volume(p, 0) == Approx(enclosed_volume(s, 0)).epsilon(1e-12));
 }
 
+TEST_CASE("Cambered section: the ordinates are the NACA mean line ± the thickness, normal to the chord",
+          "[panel][mesh]") {
+  // NACA 2412 on an untwisted, unswept rectangular wing of chord 1.5 m: z_c/c = m/p² (2px − x²)
+  // for x < p, m/(1−p)² ((1 − 2p) + 2px − x²) aft (Abbott & von Doenhoff §6.4). The mesh
+  // integrates the slope by Simpson's rule (1024 intervals per chord: exact for this piecewise
+  // quadratic but for the interval holding the kink at p, an O(h²) error of about 1e-8 c; with
+  // 64 intervals the error was 1.9e-6 c, so 1e-7 c would catch a coarser rule).
+  const double c = 1.5, m = 0.02, pp = 0.4;
+  const auto zc = [&](double x) {
+    return x < pp ? m / (pp * pp) * (2 * pp * x - x * x) : m / ((1 - pp) * (1 - pp)) * ((1 - 2 * pp) + 2 * pp * x - x * x);
+  };
+  const geometry::airfoil_section a = geometry::airfoil_section::naca_four_digit(m, pp, 0.12);
+  const auto w = geometry::lifting_surface::trapezoidal_wing("w", Eigen::Vector3d::Zero(), c, c, 3.0, 0.0, 0.0, a, false);
+  surface_paneling p;
+  p.chordwise = 10;
+  const surface_mesh mesh = mesh_lifting_surface(w, p);
+  REQUIRE_NOTHROW(validate_mesh(mesh, "wing", 1e-12));
+  // Root loop (the first 2N vertices): lower r at index N − r, upper r at N + r; up is −z.
+  const int N = p.chordwise;
+  const std::vector<double> f = geometry::spaced_nodes(N, geometry::panel_spacing::cosine);
+  for (int r = 1; r < N; ++r) {
+    const Eigen::Vector3d lo = mesh.vertices[static_cast<std::size_t>(N - r)];
+    const Eigen::Vector3d up = mesh.vertices[static_cast<std::size_t>(N + r)];
+    const double x = f[static_cast<std::size_t>(r)];
+    CHECK(lo.x() == Approx(-x * c).margin(1e-14));
+    CHECK(up.x() == Approx(-x * c).margin(1e-14));
+    CHECK(-0.5 * (lo.z() + up.z()) == Approx(c * zc(x)).margin(1e-7 * c));
+    CHECK(0.5 * (lo.z() - up.z()) == Approx(c * a.thickness.half_thickness(x, 0.12)).margin(1e-14));
+  }
+}
+
+TEST_CASE("A mirrored wing off the symmetry plane is two closed components", "[panel][mesh]") {
+  const auto w = geometry::lifting_surface::trapezoidal_wing("w", Eigen::Vector3d(0, 0.5, 0), 2.0, 1.0, 3.0, 0.2, 0.05,
+                                                             geometry::airfoil_section::naca_64a(0.08), true);
+  const surface_mesh m = mesh_lifting_surface(w, surface_paneling{});
+  REQUIRE(m.components.size() == 2);
+  CHECK(m.components[1].name == "w_mirror");
+  REQUIRE_NOTHROW(validate_mesh(m, "wing", 1e-12));
+  CHECK(enclosed_volume(m, 0) == Approx(enclosed_volume(m, 1)).epsilon(1e-12));
+  CHECK(m.components[0].trailing_edge.size() == m.components[1].trailing_edge.size());
+  // The image's wake rule: x̂ × (b − a) on the upper side (up is −z, near the dihedral).
+  for (const auto& s : m.components[1].trailing_edge) {
+    const Eigen::Vector3d e = m.vertices[static_cast<std::size_t>(s.vertex_b)] - m.vertices[static_cast<std::size_t>(s.vertex_a)];
+    CHECK(Eigen::Vector3d::UnitX().cross(e).dot(vector_area(m, s.upper)) > 0.0);
+    CHECK(vector_area(m, s.upper).z() < 0.0);
+  }
+}
+
+TEST_CASE("Thick fins thicker than half the local body radius are refused", "[panel][mesh]") {
+  geometry::store_geometry g;
+  g.body.tangent_ogive_nose(0.3, 0.03).cylinder(1.0);
+  geometry::fin_set f;
+  f.planform = {0.4, 0.2, 0.2, 0.3};
+  f.root_leading_edge_station = 0.8;
+  g.fins.push_back(f);
+  paneling_options o;
+  o.fins.thick = true;
+  o.fins.thickness_ratio = 0.1;  // root half-thickness 0.02 m > 0.015 m
+  CHECK(field_of_error([&] { mesh_store(g, 0.6, o); }) == "paneling.fins.thickness_ratio");
+  o.fins.thickness_ratio = 0.06;  // 0.012 m: accepted
+  const surface_mesh m = mesh_store(g, 0.6, o);
+  CHECK_NOTHROW(validate_mesh(m, "store", 1e-12));
+}
+
 TEST_CASE("Paneling: bad input is refused naming the key before any work", "[panel][mesh]") {
   const geometry::lifting_surface w = naca0012_wing(false);
   surface_paneling p;

@@ -21,7 +21,7 @@
 /// ordinates are z_c ± z_t along the section's "up" unit vector û = ĉ × ŝ (ĉ the chord
 /// direction, ŝ the span direction: û = −z_A on a starboard wing, +y_A on a downward pylon),
 /// z_t from `thickness_distribution::half_thickness` and z_c = c ∫₀^f dz_c/dx (the mean-line
-/// slope integrated, Simpson's rule on 64 intervals per unit chord: the thin-airfoil form, the
+/// slope integrated, Simpson's rule on 1024 intervals per unit chord: the thin-airfoil form, the
 /// thickness laid off normal to the chord rather than to the mean line). Between sections the
 /// loops are lofted linearly (the ruled surface of lifting_surface.hpp); the spanwise nodes are
 /// `lifting_surface::spanwise_nodes()` (with `surface_paneling::spanwise` in place of the

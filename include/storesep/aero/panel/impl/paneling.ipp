@@ -137,10 +137,11 @@ struct section_frame {
   double chord = 0.0;
   geometry::airfoil_section airfoil;
 
-  /// z_c [m]: c ∫₀^f dz_c/dx dx (Simpson, 64 intervals per unit chord).
+  /// z_c [m]: c ∫₀^f dz_c/dx dx (Simpson, 1024 intervals per unit chord: the kink of the NACA
+  /// mean line's slope at p costs O(h²), about 1e-8 c).
   double camber(double f) const {
     if (airfoil.camber.kind() == geometry::camber_kind::none || f <= 0.0) return 0.0;
-    int n = std::max(2, static_cast<int>(std::ceil(64.0 * f)));
+    int n = std::max(2, static_cast<int>(std::ceil(1024.0 * f)));
     if (n % 2) ++n;
     const double h = f / n;
     double s = airfoil.camber.slope(0.0) + airfoil.camber.slope(f);
