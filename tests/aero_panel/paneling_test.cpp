@@ -211,6 +211,16 @@ TEST_CASE("Generic store: body volume converges to body_of_revolution::volume, t
     const double station = cg - v.x();
     CHECK(std::hypot(v.y(), v.z()) == Approx(g.body.radius(std::min(station, g.body.length() * (1 - 1e-15)))).epsilon(1e-12));
   }
+  // Every fin's wake rule in B axes (the wake trails along −x_B): x̂ × (b − a) on the upper side.
+  for (const surface_mesh* mm : {&mt, &mk})
+    for (const auto& c : mm->components)
+      for (const auto& s : c.trailing_edge) {
+        const Eigen::Vector3d e = mm->vertices[static_cast<std::size_t>(s.vertex_b)] -
+                                  mm->vertices[static_cast<std::size_t>(s.vertex_a)];
+        CHECK(Eigen::Vector3d::UnitX().cross(e).dot(vector_area(*mm, s.upper)) > 0.0);
+        // Both ends at the fin's trailing edge: the root at the base station, x_B = cg − length.
+        CHECK(mm->vertices[static_cast<std::size_t>(s.vertex_a)].x() == Approx(cg - g.body.length()).margin(1e-12));
+      }
 }
 
 TEST_CASE("Thick wing: closed, volume converges at second order, mirrored wing joins its image", "[panel][mesh]") {
@@ -332,6 +342,21 @@ TEST_CASE("WL/AD wing and pylons: the pylon root loop lies on the wing's lower s
   for (int v = 0; v < m.components[1].vertex_count; ++v)
     zmax = std::max(zmax, m.vertices[static_cast<std::size_t>(m.components[1].first_vertex + v)].z());
   CHECK(zmax == Approx(d.pylon_depth).epsilon(1e-12));
+}
+
+TEST_CASE("WL/AD with the port dummy store: bodies are closed components of the aircraft mesh", "[panel][mesh]") {
+  aero::aircraft::wlad_options w;
+  w.port_dummy_store = true;
+  const surface_mesh m = mesh_aircraft(aero::aircraft::wlad_wing_pylon(w), paneling_options{});
+  REQUIRE(m.components.size() == 4);
+  CHECK(m.components[3].name == "dummy_store");
+  CHECK_FALSE(m.components[3].on_store);
+  REQUIRE_NOTHROW(validate_mesh(m, "aircraft", 1e-12));
+  // The dummy store's volume: its profile's, within the paneling's O(h²) (-1.3 % at 40 × 24 for
+  // the generic store above).
+  geometry::body_of_revolution b;
+  b.tangent_ogive_nose(0.762, 0.254).cylinder(3.02 - 0.762 - 0.508).frustum(0.508, 0.127);
+  CHECK(enclosed_volume(m, 3) == Approx(b.volume()).epsilon(0.03));
 }
 
 TEST_CASE("append, placed and the store in A axes", "[panel][mesh]") {
