@@ -136,7 +136,8 @@ STORESEP_DECL surface_mesh mesh_revolution(std::string name, component_role role
                                            const std::vector<double>& radius, int circumferential,
                                            const Eigen::Vector3d& nose, const Eigen::Vector3d& aft_axis);
 
-/// A fuselage, rack or neighbouring store in A axes (role from its `body_kind`).
+/// A fuselage, rack or neighbouring store in A axes (role fuselage, rack, or other for a
+/// neighbouring store: store_body is the moving store's, `mesh_store`).
 STORESEP_DECL surface_mesh mesh_placed_body(const geometry::placed_body& body, const body_paneling& paneling);
 
 /// A wing or pylon in A axes (one component, two for a mirrored surface that is not joined at
@@ -151,15 +152,15 @@ STORESEP_DECL surface_mesh mesh_lifting_surface(const geometry::lifting_surface&
                                                 const geometry::lifting_surface* host = nullptr,
                                                 int host_component = -1);
 
-/// The aircraft in A axes: its surfaces in order (wings first, then pylons, each placed on the
-/// wing whose chord surface its root touches), then its bodies.
+/// The aircraft in A axes: its wings, then its pylons (each placed on the wing whose chord
+/// surface its root touches), then its bodies. The result passes `validate_mesh` (checked).
 /// @throws invalid_input naming "aircraft.surfaces[i]..." or "paneling...".
 STORESEP_DECL surface_mesh mesh_aircraft(const aircraft::aircraft_configuration& aircraft,
                                          const paneling_options& paneling);
 
 /// A store in its body axes B (x forward to the nose, y starboard, z down), origin at the CG
 /// `cg_station` metres aft of the nose tip: the body (component 0), then each fin of each fin
-/// set ("fins[i].fin[k]"); every component has on_store = true.
+/// set ("fins[i][k]"); every component has on_store = true. The result passes `validate_mesh`.
 STORESEP_DECL surface_mesh mesh_store(const geometry::store_geometry& store, double cg_station,
                                       const paneling_options& paneling);
 

@@ -5,6 +5,7 @@
 #include "storesep/aero/panel/paneling.hpp"
 
 #include "storesep/aero/panel/influence.hpp"
+#include "storesep/aero/panel/mesh_checks.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -423,6 +424,7 @@ STORESEP_DECL surface_mesh mesh_revolution(std::string name, component_role role
     }
   b.end();
   compute_neighbours(m);
+  validate_mesh(m, "mesh");  // a guard: a body mesh that fails here is a bug, never quietly used
   return m;
 }
 
@@ -647,6 +649,7 @@ STORESEP_DECL surface_mesh mesh_aircraft(const aircraft::aircraft_configuration&
   for (std::size_t i = 0; i < aircraft.bodies.size(); ++i)
     append(m, detail_paneling::mesh_placed_body_at(aircraft.bodies[i], paneling.body,
                                                    "aircraft.bodies[" + std::to_string(i) + "]", "paneling.body"));
+  validate_mesh(m, "mesh");  // a guard (see mesh_checks.hpp)
   return m;
 }
 
@@ -726,6 +729,7 @@ STORESEP_DECL surface_mesh mesh_store(const geometry::store_geometry& store, dou
   }
   for (auto& c : m.components) c.on_store = true;
   compute_neighbours(m);
+  validate_mesh(m, "mesh");  // a guard (see mesh_checks.hpp)
   return m;
 }
 
