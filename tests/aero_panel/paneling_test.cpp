@@ -370,6 +370,18 @@ TEST_CASE("append, placed and the store in A axes", "[panel][mesh]") {
   const surface_mesh p = placed(s, R, Eigen::Vector3d(4, 5, 6));
   CHECK((p.vertices[7] - (Eigen::Vector3d(4, 5, 6) + R * s.vertices[7])).norm() < 1e-15);
   CHECK(enclosed_volume(p, 0) == Approx(enclosed_volume(s, 0)).epsilon(1e-12));
+  // The store with thick fins placed 10 m from the origin: the root caps are summed about a
+  // point of the loop, so the closure stays at round-off (summed about the origin it reached
+  // 1.5e-14 at the WL/AD carriage position).
+  paneling_options o;
+  o.fins.thick = true;
+  const surface_mesh st = mesh_store(aero::generic_store_geometry(), aero::generic_store_cg_station, o);
+  const surface_mesh sa = placed(st, R, Eigen::Vector3d(-6.0, 3.3, 8.0));
+  REQUIRE_NOTHROW(validate_mesh(sa, "placed", 1e-12));
+  for (int c = 0; c < static_cast<int>(sa.components.size()); ++c) {
+    CHECK(closure_residual(sa, c) < 2e-15);
+    CHECK(enclosed_volume(sa, c) == Approx(enclosed_volume(st, c)).epsilon(1e-12));
+  }
 }
 
 TEST_CASE("Cambered section: the ordinates are the NACA mean line ± the thickness, normal to the chord",

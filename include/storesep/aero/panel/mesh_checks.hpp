@@ -31,8 +31,9 @@ STORESEP_DECL double surface_area(const surface_mesh& mesh, int component);
 /// a thin component the same ratio of its panels alone (not zero: a sheet is open).
 STORESEP_DECL double closure_residual(const surface_mesh& mesh, int component);
 
-/// Volume of a closed component by the divergence theorem, V = ⅓ Σ x̄ · S (x̄ the mean of a
-/// panel's corners; exact for planar panels), with the root cap of an attached component [m³].
+/// Volume of a closed component by the divergence theorem, V = ⅓ Σ (x̄ − o) · S (x̄ the mean
+/// of a panel's corners, o the component's first vertex; exact for planar panels), with the
+/// root cap of an attached component [m³].
 STORESEP_DECL double enclosed_volume(const surface_mesh& mesh, int component);
 
 struct edge_report {

@@ -43,6 +43,12 @@ inline std::vector<directed_edge> boundary_of(const std::vector<directed_edge>& 
   return b;
 }
 
+/// The origin of the divergence-theorem sums: the component's first vertex (the volume of a
+/// closed surface does not depend on it; a near one keeps the round-off small).
+inline Eigen::Vector3d volume_origin(const surface_mesh& m, const component& c) {
+  return c.vertex_count > 0 ? m.vertices[static_cast<std::size_t>(c.first_vertex)] : Eigen::Vector3d::Zero();
+}
+
 /// The vector area and the mean-point volume term of the flat cap closing an attached
 /// component's root loop: −½ Σ v_i × v_{i+1} over the boundary edges as traversed.
 inline void root_cap(const surface_mesh& m, const component& c, Eigen::Vector3d& S, double& volume_term) {
@@ -51,15 +57,18 @@ inline void root_cap(const surface_mesh& m, const component& c, Eigen::Vector3d&
   if (c.host < 0 || c.type != surface_type::closed) return;
   const auto b = boundary_of(edges_of(m, c));
   if (b.empty()) return;
+  // About a point of the loop: the same vector area for a closed loop, without the round-off
+  // of cross products of vectors from a distant origin (a store's fins placed in A).
+  const Eigen::Vector3d o = m.vertices[static_cast<std::size_t>(b.front().from)];
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& d : b) {
-    const Eigen::Vector3d& p = m.vertices[static_cast<std::size_t>(d.from)];
-    const Eigen::Vector3d& q = m.vertices[static_cast<std::size_t>(d.to)];
+    const Eigen::Vector3d p = m.vertices[static_cast<std::size_t>(d.from)] - o;
+    const Eigen::Vector3d q = m.vertices[static_cast<std::size_t>(d.to)] - o;
     S -= 0.5 * p.cross(q);
     mean += p;
   }
   mean /= static_cast<double>(b.size());
-  volume_term = mean.dot(S) / 3.0;
+  volume_term = (mean + o - volume_origin(m, c)).dot(S) / 3.0;
 }
 
 }  // namespace detail_mesh_checks
@@ -95,12 +104,13 @@ STORESEP_DECL double closure_residual(const surface_mesh& mesh, int component) {
 
 STORESEP_DECL double enclosed_volume(const surface_mesh& mesh, int component) {
   const auto& c = mesh.components[static_cast<std::size_t>(component)];
+  const Eigen::Vector3d o = detail_mesh_checks::volume_origin(mesh, c);
   double V = 0.0;
   for (int i = c.first_panel; i < c.first_panel + c.panel_count; ++i) {
     const auto& p = mesh.panels[static_cast<std::size_t>(i)];
     const int n = detail_mesh_checks::corners(p);
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (int k = 0; k < n; ++k) mean += mesh.vertices[static_cast<std::size_t>(p[static_cast<std::size_t>(k)])];
+    for (int k = 0; k < n; ++k) mean += mesh.vertices[static_cast<std::size_t>(p[static_cast<std::size_t>(k)])] - o;
     mean /= n;
     V += mean.dot(vector_area(mesh, i)) / 3.0;
   }
