@@ -40,7 +40,8 @@
 ///    a). Open (blunt) trailing edges, e.g. the published NACA 4-digit a₄ = 0.1015 (0.21 τ thick),
 ///    are closed by a flat base strip of `tip_rings` panels per strip between the upper and the
 ///    lower trailing-edge nodes; the wake then leaves from the upper trailing-edge corner (the
-///    segment's `lower` is the lower surface's last panel; the base panels carry no wake).
+///    segment's `lower` is the lower surface's last panel; the base panels carry no wake, and
+///    `neighbours` are −1 across the upper trailing-edge edge, the cut).
 ///    A surface whose sections mix sharp and open trailing edges is refused.
 ///  - Zero thickness (thickness_ratio = 0 at every section) gives a thin sheet on the mean
 ///    surface (surface_type::thin, trailing-edge `lower` = −1), its normal on the upper (û) side.
@@ -49,8 +50,10 @@
 /// Store fins (fin_set.hpp): fin k's span direction is e_k = (0, sin φ_k, cos φ_k) (B), its
 /// chord runs aft along −x_B, its planform is the trapezoid of `trapezoidal_planform`. A point
 /// at span fraction η ∈ [0, 1] and chord fraction f is at station ξ = x_le + η s tan Λ_LE +
-/// f c(η) and radial distance ρ = (1 − η) ρ_root(ξ) + η (r_mid + s), with ρ_root on the body
-/// surface at ξ and r_mid the body radius at the root mid-chord (so the tip is straight).
+/// f c(η) and radial distance ρ = (1 − η) ρ_root(f) + η (r_mid + s), with ρ_root on the body
+/// surface at the root's station x_le + f c_r (√(r² − z²) for a thick fin's surface point at
+/// half-thickness z) and r_mid the body radius at the root mid-chord: points of equal f are
+/// joined by straight lines from root to tip, and the tip is straight.
 /// Thin fins (default) are sheets whose upper side is û = (−x_B) × e_k; thick fins use a NACA
 /// 00xx section (closed trailing edge, a₄ = 0.1036) of `fin_paneling::thickness_ratio`, their
 /// root loop on the body surface, left open (host = the store body component).

@@ -11,6 +11,8 @@
 /// written: "component" (the panel's component index, −1 on wake cells) and "wake" (1 on wake
 /// cells). Written atomically: into `<file>.tmp-<pid>` beside the file, flushed to disk, then
 /// renamed over it (as output_directory.hpp publishes), so a reader never sees half a file.
+/// Checked with VTK 9.1's readers (vtkPolyDataReader with ReadAllScalarsOn/ReadAllVectorsOn, as
+/// ParaView reads legacy files, and vtkXMLPolyDataReader): counts, fields and cell normals.
 
 #include <Eigen/Core>
 #include <array>
