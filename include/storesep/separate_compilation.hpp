@@ -25,6 +25,10 @@
 #include "storesep/aero/aircraft/impl/critical_mach.ipp"
 #include "storesep/aero/aircraft/impl/flowfield_grid.ipp"
 #include "storesep/aero/impl/store_path_samples.ipp"
+// aero/panel (aero_panel_method)
+#include "storesep/aero/panel/impl/assembly.ipp"
+#include "storesep/aero/panel/impl/panel_method.ipp"
+#include "storesep/aero/panel/impl/pressure_loads.ipp"
 #include "storesep/geometry/impl/airfoil_section.ipp"
 #include "storesep/geometry/impl/body_of_revolution.ipp"
 #include "storesep/geometry/impl/carriage_clearance.ipp"

@@ -29,6 +29,9 @@
 #include "storesep/geometry/placed_body.hpp"
 #include "storesep/geometry/store_geometry.hpp"
 #include "storesep/aero/store_path_samples.hpp"
+#include "storesep/aero/panel/detail/assembly.hpp"
+#include "storesep/aero/panel/panel_method.hpp"
+#include "storesep/aero/panel/pressure_loads.hpp"
 
 // io (compiled-io); not io/case_file/registry.hpp: in the header-only form it instantiates all
 // 47 integrator x controller simulators in each translation unit.

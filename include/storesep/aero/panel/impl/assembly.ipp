@@ -1,0 +1,186 @@
+#pragma once
+/// @file
+/// Definitions of `detail/assembly.hpp` (the compiled-once form: src/aero_panel_method.cpp).
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "storesep/aero/aircraft/compressibility.hpp"
+#include "storesep/aero/panel/detail/assembly.hpp"
+#include "storesep/core/parallel_for.hpp"
+
+namespace storesep::aero::panel::detail {
+
+STORESEP_DECL double default_wake_length(const surface_mesh& mesh) {
+  if (mesh.vertices.empty()) return 0.0;
+  Eigen::Vector3d lo = mesh.vertices.front(), hi = lo;
+  for (const auto& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return 20.0 * (hi - lo).maxCoeff();
+}
+
+namespace {
+panel_geometry geometry_of(const surface_mesh& mesh, int i, double beta) {
+  const auto& q = mesh.panels[static_cast<std::size_t>(i)];
+  const int n = q[3] < 0 ? 3 : 4;
+  Eigen::Vector3d c[4];
+  for (int k = 0; k < n; ++k) {
+    c[k] = mesh.vertices[static_cast<std::size_t>(q[static_cast<std::size_t>(k)])];
+    c[k].x() /= beta;
+  }
+  return panel_geometry::from_corners(c, n);
+}
+}  // namespace
+
+STORESEP_DECL influence_set make_influence_set(const surface_mesh& mesh, double mach, double wake_length) {
+  influence_set s;
+  s.beta = aircraft::prandtl_glauert_factor(mach);
+  const aircraft::gothert_frame frame{s.beta};
+  const std::size_t n = mesh.panel_count();
+  s.stretched.reserve(n);
+  s.physical.reserve(n);
+  s.thin.assign(n, 0);
+  s.on_store.assign(n, 0);
+  s.wakes_of.assign(n, {});
+  for (std::size_t i = 0; i < n; ++i) {
+    s.physical.push_back(geometry_of(mesh, static_cast<int>(i), 1.0));
+    s.stretched.push_back(s.beta == 1.0 ? s.physical.back() : geometry_of(mesh, static_cast<int>(i), s.beta));
+    s.weight.push_back(frame.normal_weight(s.physical.back().normal));
+  }
+  const double L = wake_length > 0.0 ? wake_length : default_wake_length(mesh);
+  for (const component& c : mesh.components) {
+    for (int i = c.first_panel; i < c.first_panel + c.panel_count; ++i) {
+      s.thin[static_cast<std::size_t>(i)] = c.type == surface_type::thin ? 1 : 0;
+      s.on_store[static_cast<std::size_t>(i)] = c.on_store ? 1 : 0;
+    }
+    for (const trailing_edge_segment& te : c.trailing_edge) {
+      const Eigen::Vector3d a = frame.to_stretched(mesh.vertices[static_cast<std::size_t>(te.vertex_a)]);
+      const Eigen::Vector3d b = frame.to_stretched(mesh.vertices[static_cast<std::size_t>(te.vertex_b)]);
+      const Eigen::Vector3d aft = Eigen::Vector3d(-L / s.beta, 0.0, 0.0);
+      const Eigen::Vector3d corners[4] = {a, b, b + aft, a + aft};
+      wake_strip w{panel_geometry::from_corners(corners, 4), te.upper, te.lower};
+      const int index = static_cast<int>(s.wakes.size());
+      s.wakes_of[static_cast<std::size_t>(te.upper)].push_back(index);
+      if (te.lower >= 0) s.wakes_of[static_cast<std::size_t>(te.lower)].push_back(index);
+      s.wakes.push_back(w);
+    }
+  }
+  return s;
+}
+
+STORESEP_DECL void fill_influence(const influence_set& rows, int row_begin, const influence_set& cols, int col_begin,
+                                  bool same_set, double far_field_factor, int threads,
+                                  Eigen::Ref<Eigen::MatrixXd> doublet, Eigen::Ref<Eigen::MatrixXd> source) {
+  const Eigen::Index nr = doublet.rows(), nc = doublet.cols();
+  parallel_for(nr, threads, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    for (std::ptrdiff_t r = begin; r < end; ++r) {
+      const std::size_t i = static_cast<std::size_t>(row_begin + r);
+      const Eigen::Vector3d& x = rows.stretched[i].centroid;
+      const bool neumann = rows.thin[i] != 0;
+      const Eigen::Vector3d& w = rows.weight[i];
+      for (Eigen::Index c = 0; c < nc; ++c) {
+        const std::size_t j = static_cast<std::size_t>(col_begin + c);
+        double d = 0.0, s = 0.0;
+        if (neumann) {
+          const velocity_influence v = velocity_at(cols.stretched[j], x, far_field_factor);
+          d = v.doublet.dot(w);
+          s = cols.thin[j] ? 0.0 : v.source.dot(w);
+        } else {
+          const potential_influence p = potential_at(cols.stretched[j], x, far_field_factor);
+          d = p.doublet;
+          s = cols.thin[j] ? 0.0 : p.source;
+          if (same_set && i == j) d -= 0.5;  // inner limit of the own doublet panel
+        }
+        // Kutta: the wakes this column is the upper (+) or lower (−) panel of
+        for (int k : cols.wakes_of[j]) {
+          const wake_strip& ws = cols.wakes[static_cast<std::size_t>(k)];
+          const double sign = ws.upper == static_cast<int>(j) ? 1.0 : -1.0;
+          const double influence = neumann ? velocity_at(ws.geometry, x, far_field_factor).doublet.dot(w)
+                                           : potential_at(ws.geometry, x, far_field_factor).doublet;
+          d += sign * influence;
+        }
+        doublet(r, c) = d;
+        source(r, c) = s;
+      }
+    }
+  });
+}
+
+STORESEP_DECL void fill_wake_influence(const influence_set& rows, const influence_set& wakes_from,
+                                       double far_field_factor, int threads, Eigen::Ref<Eigen::MatrixXd> out) {
+  const Eigen::Index nw = static_cast<Eigen::Index>(wakes_from.wakes.size());
+  parallel_for(out.rows(), threads, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    for (std::ptrdiff_t r = begin; r < end; ++r) {
+      const std::size_t i = static_cast<std::size_t>(r);
+      const Eigen::Vector3d& x = rows.stretched[i].centroid;
+      for (Eigen::Index k = 0; k < nw; ++k) {
+        const panel_geometry& g = wakes_from.wakes[static_cast<std::size_t>(k)].geometry;
+        out(r, k) = rows.thin[i] ? velocity_at(g, x, far_field_factor).doublet.dot(rows.weight[i])
+                                 : potential_at(g, x, far_field_factor).doublet;
+      }
+    }
+  });
+}
+
+namespace {
+/// Least-squares weights of the offsets d_k (in the plane of (l, m)); false if they do not span it.
+bool least_squares(const panel_geometry& p, const std::vector<Eigen::Vector3d>& offsets,
+                   std::vector<Eigen::Vector3d>& weights) {
+  Eigen::Matrix2d M = Eigen::Matrix2d::Zero();
+  std::vector<Eigen::Vector2d> d2;
+  double scale = 0.0;
+  for (const auto& d : offsets) {
+    const Eigen::Vector2d e(d.dot(p.tangent_l), d.dot(p.tangent_m));
+    d2.push_back(e);
+    M += e * e.transpose();
+    scale += e.squaredNorm();
+  }
+  if (offsets.size() < 2 || !(M.determinant() > 1e-6 * scale * scale)) return false;
+  const Eigen::Matrix2d Mi = M.inverse();
+  weights.clear();
+  for (const auto& e : d2) {
+    const Eigen::Vector2d a = Mi * e;
+    weights.push_back(a.x() * p.tangent_l + a.y() * p.tangent_m);
+  }
+  return true;
+}
+}  // namespace
+
+STORESEP_DECL std::vector<gradient_stencil> surface_gradient_stencils(const surface_mesh& mesh,
+                                                                      const std::vector<panel_geometry>& panels) {
+  const std::size_t n = mesh.panel_count();
+  std::vector<gradient_stencil> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<int> ring;
+    for (int k : mesh.neighbours[i])
+      if (k >= 0 && std::find(ring.begin(), ring.end(), k) == ring.end()) ring.push_back(k);
+    std::vector<Eigen::Vector3d> offsets, weights;
+    auto offsets_of = [&](const std::vector<int>& idx) {
+      offsets.clear();
+      for (int k : idx) offsets.push_back(panels[static_cast<std::size_t>(k)].centroid - panels[i].centroid);
+    };
+    offsets_of(ring);
+    if (!least_squares(panels[i], offsets, weights)) {
+      const std::vector<int> first = ring;
+      for (int k : first)
+        for (int m : mesh.neighbours[static_cast<std::size_t>(k)])
+          if (m >= 0 && m != static_cast<int>(i) && std::find(ring.begin(), ring.end(), m) == ring.end())
+            ring.push_back(m);
+      offsets_of(ring);
+      if (!least_squares(panels[i], offsets, weights)) {
+        ring.clear();  // an isolated panel: no gradient
+        weights.clear();
+      }
+    }
+    gradient_stencil& s = out[i];
+    s.index = ring;
+    s.weight = weights;
+    for (const auto& w : weights) s.self_weight -= w;
+  }
+  return out;
+}
+
+}  // namespace storesep::aero::panel::detail

@@ -1,0 +1,124 @@
+#pragma once
+/// @file
+/// The 3-D source–doublet panel method in Morino's form (design brief `full_potential.md` §5
+/// stage 1; report 000 "Formulation" eqs. 4–8 and "Numerical Procedure" eqs. 10–12 with G = 0).
+///
+/// Unknowns: one constant doublet μ_j per panel (μ = φ_outer − φ_inner).
+///  - **closed** components: internal Dirichlet condition (report 000 eq. 6) at each centroid,
+///    inner side: Σ_j μ_j C_ij + Σ_w μ_w C_iw + Σ_j σ_j B_ij = 0 with C_ii = −½ (the kernel's
+///    principal value is 0, the inner limit −½). The source is the normal velocity jump,
+///    σ_j = −V_rel(x_j)·n_j (eq. 7), V_rel = u∞ for fixed components and
+///    V_rel = u∞ − V^l − Ω×(x − x_cg) for `on_store` ones (eq. 8: the air velocity relative to
+///    the moving surface). Then μ = φ on the surface (eq. 6).
+///  - **thin** components (doublet sheets, σ = 0): flow tangency at the centroid,
+///    (V_rel + Σ velocities of all doublets, wakes and sources)·n = 0.
+///  - **Kutta** (Morino): each trailing-edge segment sheds one flat wake strip
+///    (a, b, b − L x̂, a − L x̂) along −x_A of doublet μ_w = μ_upper − μ_lower (thin sheet:
+///    μ_w = μ_edge panel); the wake columns are folded into the upper/lower columns. An optional
+///    pressure-Kutta iteration (`pressure_kutta`) then adds a correction δ_w per strip so that
+///    ΔCp across each trailing-edge segment vanishes (Newton on δ, Jacobian by differences).
+///  - **Compressibility**: Prandtl–Glauert in Göthert's form (`aircraft/compressibility.hpp`):
+///    panels and collocation points in the stretched frame x' = x/β, incompressible kernels,
+///    physical velocities u = u'/β. Flow tangency on the true geometry reads
+///    q'·w = −V_rel·n with w = (n_x/β, n_y, n_z); with the outer gradient
+///    q' = ∇'_s μ + σ' n' (n' the stretched normal) the Dirichlet source is
+///    σ'_j = (−V_rel·n_j − w_j·∇'_s μ_j)/(n'_j·w_j): the tangential part couples σ' to μ through
+///    the surface-gradient stencil (exact linear theory; at M = 0, w = n' and σ' = −V_rel·n).
+///  - **Surface velocity**: ∇_s μ by least squares over the panel's `neighbours` in its plane
+///    (never across a −1 edge), q = V_rel + u(∇_s μ + σ n); on thin sheets the mean velocity at
+///    the centroid ± ½∇_s μ (upper/lower).
+///  - **Pressure**: Cp = (|V_rel|² − |q|²)/V∞² (quasi-steady Bernoulli in A axes for a surface
+///    moving with V_rel ≠ u∞; 1 − q²/V∞² on fixed components; Katz & Plotkin eq. 13.28 without
+///    the −2 ∂φ/∂t/V∞² term, which the caller adds with `potential_rate`); at M > 0 the
+///    isentropic form of the same bracket; `pressure_coefficient_linear` −2 V_rel·u/V∞².
+///
+/// One dense LU (Eigen::PartialPivLU, in place) of the doublet system serves every onset: the
+/// onset enters the right-hand side only (through the sources), so `solve` is const and
+/// thread-safe. The fill runs over rows on `threads` threads (core/parallel_for.hpp) and is
+/// bit-identical for any count.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "storesep/aero/panel/influence.hpp"
+#include "storesep/aero/panel/surface_mesh.hpp"
+#include "storesep/core/config.hpp"
+
+namespace storesep::aero::panel {
+
+namespace detail {
+struct panel_system;
+}
+
+struct panel_method_options {
+  double far_field_factor = default_far_field_factor;  ///< multipole switch [panel diameters]
+  double wake_length = 0.0;       ///< [m]; 0: 20 × the mesh's largest extent
+  bool pressure_kutta = false;    ///< iterate the wake doublets until ΔCp_TE → 0
+  int pressure_kutta_iterations = 10;
+  int threads = 0;                ///< 0: all cores; results bit-identical for any count
+
+  /// Throws `invalid_input` naming `path`.<field>.
+  STORESEP_DECL void validate(const std::string& path) const;
+};
+
+/// The onset flow, A axes, physical (report 000 eqs. 7–8).
+struct onset_flow {
+  Eigen::Vector3d freestream_A = Eigen::Vector3d::Zero();      ///< u∞_A: air velocity relative to A [m/s]
+  Eigen::Vector3d store_velocity_A = Eigen::Vector3d::Zero();  ///< V^l of on_store components rel. A [m/s]
+  Eigen::Vector3d store_rate_A = Eigen::Vector3d::Zero();      ///< Ω [rad/s]
+  Eigen::Vector3d store_cg_A = Eigen::Vector3d::Zero();        ///< fulcrum [m]
+
+  /// The air velocity relative to a surface point x_A (physical) of a fixed or on_store component.
+  Eigen::Vector3d relative_velocity(const Eigen::Vector3d& x_A, bool on_store) const {
+    if (!on_store) return freestream_A;
+    return freestream_A - store_velocity_A - store_rate_A.cross(x_A - store_cg_A);
+  }
+};
+
+struct panel_solution {
+  Eigen::VectorXd doublet;               ///< μ per panel [m²/s] (= φ on closed components)
+  Eigen::VectorXd source;                ///< σ' per panel, in the (stretched) frame of the kernels [m/s]; 0 on thin sheets
+  Eigen::VectorXd wake_doublet;          ///< per trailing-edge segment, components in order [m²/s]
+  Eigen::Matrix3Xd surface_velocity;     ///< air velocity relative to the surface at each centroid, A axes [m/s]
+                                         ///< (thin sheets: the mean of the two sides)
+  Eigen::VectorXd pressure_coefficient;  ///< Cp per panel (isentropic when M > 0); thin sheets: ΔCp = Cp_lower − Cp_upper
+  Eigen::VectorXd pressure_coefficient_linear;  ///< −2 V_rel·u/V∞² (thin sheets: its ΔCp)
+  int pressure_kutta_iterations = 0;     ///< iterations the pressure-Kutta condition took (0: off)
+  double pressure_kutta_residual = 0.0;  ///< max |ΔCp| over the trailing-edge segments after them
+};
+
+class panel_method {
+ public:
+  /// Validates the mesh, the Mach number (0 <= M < 1) and the options, assembles and factorises.
+  STORESEP_DECL panel_method(surface_mesh mesh_A, double mach, panel_method_options options = {});
+
+  /// Strengths, surface velocities and pressures for one onset (|u∞| > 0). Const: thread-safe.
+  STORESEP_DECL panel_solution solve(const onset_flow& onset) const;
+
+  /// The surface potential's time derivative ∂μ/∂t at fixed geometry (the body-fixed ∂φ/∂t on
+  /// closed components) for the rate of change of the onset (its freestream, store velocity and
+  /// rate fields replaced by their time derivatives): φ is linear in the onset. The unsteady
+  /// Bernoulli term −2 ∂φ/∂t/V∞² of a moving surface uses it. u∞ may be zero here.
+  STORESEP_DECL Eigen::VectorXd potential_rate(const onset_flow& onset_rate) const;
+
+  /// Perturbation velocity (physical, A axes) of every singularity of `s` at the points.
+  STORESEP_DECL void perturbation_velocities(const panel_solution& s, const Eigen::Matrix3Xd& points_A,
+                                             Eigen::Matrix3Xd& out_A) const;
+  STORESEP_DECL Eigen::Vector3d perturbation_velocity(const panel_solution& s, const Eigen::Vector3d& p_A) const;
+
+  STORESEP_DECL const surface_mesh& mesh() const;
+  STORESEP_DECL double mach() const;
+  STORESEP_DECL const panel_method_options& options() const;
+  /// Physical panel geometry (A axes): centroids, normals, areas.
+  STORESEP_DECL const std::vector<panel_geometry>& physical_panels() const;
+
+ private:
+  std::shared_ptr<const detail::panel_system> sys_;
+};
+
+}  // namespace storesep::aero::panel
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/aero/panel/impl/panel_method.ipp"
+#endif
