@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "storesep/aero/aircraft/compressibility.hpp"
 #include "storesep/aero/panel/detail/assembly.hpp"
@@ -133,7 +134,10 @@ bool least_squares(const panel_geometry& p, const std::vector<Eigen::Vector3d>& 
   std::vector<Eigen::Vector2d> d2;
   double scale = 0.0;
   for (const auto& d : offsets) {
-    const Eigen::Vector2d e(d.dot(p.tangent_l), d.dot(p.tangent_m));
+    // the offset projected on the plane, unfolded to its full length (the distance along a
+    // curved surface, not its chord's shadow: what keeps the gradient right at a leading edge)
+    Eigen::Vector2d e(d.dot(p.tangent_l), d.dot(p.tangent_m));
+    if (e.norm() > 1e-3 * d.norm()) e *= d.norm() / e.norm();
     d2.push_back(e);
     M += e * e.transpose();
     scale += e.squaredNorm();
@@ -149,36 +153,90 @@ bool least_squares(const panel_geometry& p, const std::vector<Eigen::Vector3d>& 
 }
 }  // namespace
 
+namespace {
+/// The least-squares stencil of panel i (first ring, the second when the first does not span the plane).
+gradient_stencil least_squares_stencil(const surface_mesh& mesh, const std::vector<panel_geometry>& panels,
+                                       std::size_t i) {
+  std::vector<int> ring;
+  for (int k : mesh.neighbours[i])
+    if (k >= 0 && std::find(ring.begin(), ring.end(), k) == ring.end()) ring.push_back(k);
+  std::vector<Eigen::Vector3d> offsets, weights;
+  auto offsets_of = [&](const std::vector<int>& idx) {
+    offsets.clear();
+    for (int k : idx) offsets.push_back(panels[static_cast<std::size_t>(k)].centroid - panels[i].centroid);
+  };
+  offsets_of(ring);
+  if (!least_squares(panels[i], offsets, weights)) {
+    const std::vector<int> first = ring;
+    for (int k : first)
+      for (int m : mesh.neighbours[static_cast<std::size_t>(k)])
+        if (m >= 0 && m != static_cast<int>(i) && std::find(ring.begin(), ring.end(), m) == ring.end())
+          ring.push_back(m);
+    offsets_of(ring);
+    if (!least_squares(panels[i], offsets, weights)) {
+      ring.clear();  // an isolated panel: no gradient
+      weights.clear();
+    }
+  }
+  gradient_stencil s;
+  s.index = ring;
+  s.weight = weights;
+  for (const auto& w : weights) s.self_weight -= w;
+  return s;
+}
+}  // namespace
+
 STORESEP_DECL std::vector<gradient_stencil> surface_gradient_stencils(const surface_mesh& mesh,
                                                                       const std::vector<panel_geometry>& panels) {
+  // Green–Gauss: ∇_s μ_i = (1/A_i) Σ_edges μ_e (t_e × n_i), t_e the edge vector (counter-clockwise
+  // about n_i, so t × n is the outward edge normal times the edge length). μ_e interpolates the
+  // two panels by their distances to the edge midpoint; on a −1 edge (a trailing-edge cut, a
+  // free or an open edge) μ_e extrapolates the panel's least-squares gradient instead of
+  // differencing across it. Green–Gauss telescopes (Σ A_i ∇μ_i along a strip is the difference
+  // of its end values), so the integrated pressure load of a wing section carries its
+  // circulation even where the least-squares gradient of a clustered leading edge is poor.
   const std::size_t n = mesh.panel_count();
   std::vector<gradient_stencil> out(n);
   for (std::size_t i = 0; i < n; ++i) {
-    std::vector<int> ring;
+    const panel_geometry& p = panels[i];
+    const int corners = p.corner_count;
+    bool next_to_triangle = false;
     for (int k : mesh.neighbours[i])
-      if (k >= 0 && std::find(ring.begin(), ring.end(), k) == ring.end()) ring.push_back(k);
-    std::vector<Eigen::Vector3d> offsets, weights;
-    auto offsets_of = [&](const std::vector<int>& idx) {
-      offsets.clear();
-      for (int k : idx) offsets.push_back(panels[static_cast<std::size_t>(k)].centroid - panels[i].centroid);
-    };
-    offsets_of(ring);
-    if (!least_squares(panels[i], offsets, weights)) {
-      const std::vector<int> first = ring;
-      for (int k : first)
-        for (int m : mesh.neighbours[static_cast<std::size_t>(k)])
-          if (m >= 0 && m != static_cast<int>(i) && std::find(ring.begin(), ring.end(), m) == ring.end())
-            ring.push_back(m);
-      offsets_of(ring);
-      if (!least_squares(panels[i], offsets, weights)) {
-        ring.clear();  // an isolated panel: no gradient
-        weights.clear();
+      if (k >= 0 && panels[static_cast<std::size_t>(k)].corner_count == 3) next_to_triangle = true;
+    if (corners == 3 || next_to_triangle) {  // pole fans: slivers, where Green–Gauss's edge interpolation fails
+      out[i] = least_squares_stencil(mesh, panels, i);
+      continue;
+    }
+    gradient_stencil g;
+    std::optional<gradient_stencil> ls;
+    for (int k = 0; k < corners; ++k) {
+      const Eigen::Vector3d a = p.corners[static_cast<std::size_t>(k)];
+      const Eigen::Vector3d b = p.corners[static_cast<std::size_t>((k + 1) % corners)];
+      const Eigen::Vector3d flux = (b - a).cross(p.normal) / p.area;
+      const Eigen::Vector3d mid = 0.5 * (a + b);
+      const int j = mesh.neighbours[i][static_cast<std::size_t>(k)];
+      if (j >= 0) {
+        const double di = (mid - p.centroid).norm(), dj = (mid - panels[static_cast<std::size_t>(j)].centroid).norm();
+        const double wi = dj / (di + dj);
+        g.self_weight += wi * flux;
+        g.index.push_back(j);
+        g.weight.push_back((1.0 - wi) * flux);
+      } else {
+        if (!ls) ls = least_squares_stencil(mesh, panels, i);
+        // μ_e = μ_i + ∇μ_LS·(mid − c)
+        g.self_weight += flux;
+        const Eigen::Vector3d r = mid - p.centroid;
+        g.self_weight += flux * ls->self_weight.dot(r);
+        for (std::size_t m = 0; m < ls->index.size(); ++m) {
+          g.index.push_back(ls->index[m]);
+          g.weight.push_back(flux * ls->weight[m].dot(r));
+        }
       }
     }
-    gradient_stencil& s = out[i];
-    s.index = ring;
-    s.weight = weights;
-    for (const auto& w : weights) s.self_weight -= w;
+    // project onto the panel plane (the edge normals already lie in it; this removes round-off)
+    g.self_weight -= g.self_weight.dot(p.normal) * p.normal;
+    for (auto& w : g.weight) w -= w.dot(p.normal) * p.normal;
+    out[i] = std::move(g);
   }
   return out;
 }

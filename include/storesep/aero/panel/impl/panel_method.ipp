@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -40,6 +41,7 @@ struct panel_system {
   Eigen::MatrixXd lhs;               ///< factorised in place
   Eigen::MatrixXd source_influence;  ///< S (rows × panels)
   Eigen::MatrixXd wake_response;     ///< pressure Kutta: ∂μ/∂δ_w (panels × wakes)
+  std::vector<std::array<int, 4>> trailing_edge_wake;  ///< per panel edge: the wake shed there, or −1
   std::optional<Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>>> lu;
 
   /// σ' without the coupling term (thin: 0).
@@ -105,42 +107,74 @@ struct panel_system {
     const double base = std::max(1.0 + 0.5 * (g - 1.0) * m2 * bracket, 0.0);  // 0: the vacuum limit
     return 2.0 / (g * m2) * (std::pow(base, g / (g - 1.0)) - 1.0);
   }
+  /// Closed panel j: q = V_rel + u(∇'μ + σ' n'), Cp from the quasi-steady Bernoulli bracket.
   panel_pressure pressure_at(const panel_solution& s, const onset_flow& onset, double v2, std::size_t j) const {
     const Eigen::Index k = static_cast<Eigen::Index>(j);
     const Eigen::Vector3d v_rel = onset.relative_velocity(set.physical[j].centroid, set.on_store[j] != 0);
     const Eigen::Vector3d grad = gradient[j].apply(s.doublet, static_cast<int>(j));
-    auto cp_of = [&](const Eigen::Vector3d& u, double& cp, double& lin) {
-      const Eigen::Vector3d q = v_rel + u;
-      const double bracket = (v_rel.squaredNorm() - q.squaredNorm()) / v2;
-      cp = isentropic(bracket);
-      lin = -2.0 * v_rel.dot(u) / v2;
-    };
+    const Eigen::Vector3d u = frame.to_physical_velocity(grad + s.source[k] * set.stretched[j].normal);
     panel_pressure p{};
-    if (!set.thin[j]) {
-      const Eigen::Vector3d u = frame.to_physical_velocity(grad + s.source[k] * set.stretched[j].normal);
-      p.velocity = v_rel + u;
-      cp_of(u, p.cp, p.cp_linear);
-    } else {
-      const Eigen::Vector3d mean = stretched_velocity(s, set.stretched[j].centroid);
-      const Eigen::Vector3d uu = frame.to_physical_velocity(mean + 0.5 * grad);
-      const Eigen::Vector3d ul = frame.to_physical_velocity(mean - 0.5 * grad);
-      double cu, lu_, cl, ll;
-      cp_of(uu, cu, lu_);
-      cp_of(ul, cl, ll);
-      p.velocity = v_rel + frame.to_physical_velocity(mean);
-      p.cp = cl - cu;
-      p.cp_linear = ll - lu_;
-    }
+    p.velocity = v_rel + u;
+    p.cp = isentropic((v_rel.squaredNorm() - p.velocity.squaredNorm()) / v2);
+    p.cp_linear = -2.0 * v_rel.dot(u) / v2;
     return p;
   }
-  /// ΔCp across each trailing-edge segment: Cp_upper − Cp_lower (thin: −ΔCp of the edge panel).
+  /// Thin sheets: the mean air velocity at each centroid (all singularities, own panel's
+  /// principal value) and the load ΔCp from the Kutta–Joukowski force on the ring edges,
+  /// F = ρ V_e × Γ_e, the ring's circulation Γ_e = −μ dl_e along its edges (a doublet μ of
+  /// normal n is a ring circulating clockwise seen from +n), Γ_e = μ_i − μ_across (0 across a free edge, μ_w across the
+  /// trailing edge), shared half and half by the two panels of an edge; ΔCp_i = F_i·n_i/(q A_i).
+  /// This is the vortex lattice's force, and it keeps the leading-edge vortex's load, which a
+  /// gradient of μ inside the panels would miss. Linear: V_e = V_rel; else V_e the mean velocity.
+  void thin_sheet_loads(panel_solution& s, const onset_flow& onset, double v2) const {
+    const std::size_t n = set.size();
+    std::vector<std::size_t> thin_panels;
+    for (std::size_t i = 0; i < n; ++i)
+      if (set.thin[i]) thin_panels.push_back(i);
+    if (thin_panels.empty()) return;
+    Eigen::Matrix3Xd v_rel(3, static_cast<Eigen::Index>(n));
+    parallel_for(static_cast<std::ptrdiff_t>(thin_panels.size()), options.threads,
+                 [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+                   for (std::ptrdiff_t t = begin; t < end; ++t) {
+                     const std::size_t i = thin_panels[static_cast<std::size_t>(t)];
+                     const Eigen::Index c = static_cast<Eigen::Index>(i);
+                     v_rel.col(c) = onset.relative_velocity(set.physical[i].centroid, set.on_store[i] != 0);
+                     s.surface_velocity.col(c) =
+                         v_rel.col(c) + frame.to_physical_velocity(stretched_velocity(s, set.stretched[i].centroid));
+                   }
+                 }, 1);
+    for (std::size_t i : thin_panels) {
+      const auto& q = mesh.panels[i];
+      const int corners = q[3] < 0 ? 3 : 4;
+      const Eigen::Index c = static_cast<Eigen::Index>(i);
+      Eigen::Vector3d force = Eigen::Vector3d::Zero(), force_linear = Eigen::Vector3d::Zero();
+      for (int k = 0; k < corners; ++k) {
+        const Eigen::Vector3d dl = mesh.vertices[static_cast<std::size_t>(q[static_cast<std::size_t>((k + 1) % corners)])] -
+                                   mesh.vertices[static_cast<std::size_t>(q[static_cast<std::size_t>(k)])];
+        const int j = mesh.neighbours[i][static_cast<std::size_t>(k)];
+        const int wake = trailing_edge_wake[i][static_cast<std::size_t>(k)];
+        const bool shared = j >= 0 && set.thin[static_cast<std::size_t>(j)];
+        const double across = shared ? s.doublet[j] : wake >= 0 ? s.wake_doublet[wake] : 0.0;
+        const double gamma = (shared ? 0.5 : 1.0) * (s.doublet[c] - across);
+        const Eigen::Vector3d v_edge = shared ? Eigen::Vector3d(0.5 * (s.surface_velocity.col(c) + s.surface_velocity.col(j)))
+                                              : Eigen::Vector3d(s.surface_velocity.col(c));
+        force += gamma * dl.cross(v_edge);
+        force_linear += gamma * dl.cross(Eigen::Vector3d(v_rel.col(c)));
+      }
+      const double scale = 2.0 / (v2 * set.physical[i].area);
+      s.pressure_coefficient[c] = scale * force.dot(set.physical[i].normal);
+      s.pressure_coefficient_linear[c] = scale * force_linear.dot(set.physical[i].normal);
+    }
+  }
+  /// ΔCp across each trailing-edge segment of a closed component: Cp_upper − Cp_lower (thin: 0).
   Eigen::VectorXd trailing_edge_jumps(const panel_solution& s, const onset_flow& onset, double v2) const {
     Eigen::VectorXd r(static_cast<Eigen::Index>(set.wakes.size()));
     for (std::size_t k = 0; k < set.wakes.size(); ++k) {
       const wake_strip& w = set.wakes[k];
-      const double up = pressure_at(s, onset, v2, static_cast<std::size_t>(w.upper)).cp;
       r[static_cast<Eigen::Index>(k)] =
-          w.lower >= 0 ? up - pressure_at(s, onset, v2, static_cast<std::size_t>(w.lower)).cp : -up;
+          w.lower < 0 ? 0.0  // a thin sheet's trailing edge carries no load by construction
+                      : pressure_at(s, onset, v2, static_cast<std::size_t>(w.upper)).cp -
+                            pressure_at(s, onset, v2, static_cast<std::size_t>(w.lower)).cp;
     }
     return r;
   }
@@ -203,6 +237,21 @@ STORESEP_DECL panel_method::panel_method(surface_mesh mesh_A, double mach, panel
     require(sys->set.physical[i].area > 0.0, "mesh.panels[" + std::to_string(i) + "]", sys->set.physical[i].area,
             "a panel of positive area [m^2]");
   sys->gradient = detail::surface_gradient_stencils(sys->mesh, sys->set.stretched);
+  sys->trailing_edge_wake.assign(sys->set.size(), {-1, -1, -1, -1});
+  {
+    int w = 0;
+    for (const component& c : sys->mesh.components)
+      for (const trailing_edge_segment& te : c.trailing_edge) {
+        const auto& q = sys->mesh.panels[static_cast<std::size_t>(te.upper)];
+        const int corners = q[3] < 0 ? 3 : 4;
+        for (int k = 0; k < corners; ++k) {
+          const int a = q[static_cast<std::size_t>(k)], b = q[static_cast<std::size_t>((k + 1) % corners)];
+          if ((a == te.vertex_a && b == te.vertex_b) || (a == te.vertex_b && b == te.vertex_a))
+            sys->trailing_edge_wake[static_cast<std::size_t>(te.upper)][static_cast<std::size_t>(k)] = w;
+        }
+        ++w;
+      }
+  }
   const Eigen::Index n = static_cast<Eigen::Index>(sys->set.size());
   sys->source_scale.resize(sys->set.size());
   for (std::size_t j = 0; j < sys->set.size(); ++j)
@@ -275,6 +324,11 @@ STORESEP_DECL panel_solution panel_method::solve(const onset_flow& onset) const 
         dk[k] += h;
         J.col(k) = (s.trailing_edge_jumps(evaluate(dk), onset, v2) - r) / h;
       }
+      for (Eigen::Index k = 0; k < nw; ++k)  // thin sheets' wakes keep δ = 0 (their residual is 0)
+        if (s.set.wakes[static_cast<std::size_t>(k)].lower < 0) {
+          J.row(k).setZero();
+          J(k, k) = 1.0;
+        }
       delta -= J.partialPivLu().solve(r);
       base = evaluate(delta);
       r = s.trailing_edge_jumps(base, onset, v2);
@@ -289,12 +343,14 @@ STORESEP_DECL panel_solution panel_method::solve(const onset_flow& onset) const 
   out.pressure_coefficient_linear.resize(n);
   parallel_for(n, s.options.threads, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
     for (std::ptrdiff_t j = begin; j < end; ++j) {
+      if (s.set.thin[static_cast<std::size_t>(j)]) continue;
       const auto p = s.pressure_at(out, onset, v2, static_cast<std::size_t>(j));
       out.surface_velocity.col(j) = p.velocity;
       out.pressure_coefficient[j] = p.cp;
       out.pressure_coefficient_linear[j] = p.cp_linear;
     }
   });
+  s.thin_sheet_loads(out, onset, v2);
   return out;
 }
 
