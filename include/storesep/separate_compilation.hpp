@@ -25,7 +25,8 @@
 #include "storesep/aero/aircraft/impl/critical_mach.ipp"
 #include "storesep/aero/aircraft/impl/flowfield_grid.ipp"
 #include "storesep/aero/impl/store_path_samples.ipp"
-// aero/panel (aero_panel_method)
+// aero/panel (src/aero_panel_*.cpp)
+#include "storesep/aero/panel/impl/influence.ipp"
 #include "storesep/aero/panel/impl/assembly.ipp"
 #include "storesep/aero/panel/impl/panel_method.ipp"
 #include "storesep/aero/panel/impl/pressure_loads.ipp"

@@ -29,6 +29,7 @@
 #include "storesep/geometry/placed_body.hpp"
 #include "storesep/geometry/store_geometry.hpp"
 #include "storesep/aero/store_path_samples.hpp"
+#include "storesep/aero/panel/influence.hpp"
 #include "storesep/aero/panel/detail/assembly.hpp"
 #include "storesep/aero/panel/panel_method.hpp"
 #include "storesep/aero/panel/pressure_loads.hpp"
