@@ -25,13 +25,18 @@
 ///   Ω by the fan of triangles about P's foot (van Oosterom & Strackee 1983), one atan2 per panel,
 ///   ∇φ_μ = the vortex ring of circulation −1 counter-clockwise about n (Biot–Savart of the edges;
 ///   K&P §10.4.2 with this sign convention).
+/// Near an edge r_a + r_b − d and the vortex segment's r_a r_b + q_a·q_b are formed from
+/// |q_a × q_b|² without cancellation: full precision (1e-12 measured) down to 1e-8 edge lengths
+/// from an edge, where the textbook difference would have lost all digits.
 /// Far field, |P − c| > far_field_factor × diameter: the multipole expansion about the centroid c
 /// to the quadrupole (the dipole term vanishes about c): point source A and point doublet A n
 /// plus the second moments' terms. The switch distance and its error are documented on
 /// `default_far_field_factor`.
 ///
-/// Cost (x86-64, GCC 12 -O3, one core; benchmarks/aero_panel_kernel_bench.cpp): near-field
-/// potential_at ≈ 130 ns, velocity_at ≈ 160 ns; far field ≈ 10-35 ns.
+/// Cost (benchmarks/aero_panel_kernel_bench.cpp, GCC 12 -O3, one core of a 2.1 GHz Xeon, CPU
+/// time): near field potential_at ≈ 75 ns, velocity_at ≈ 95 ns (the 4 logarithms are 2/3 of it);
+/// far field ≈ 7 ns and 15 ns; a 3,000-panel potential matrix pair (9e6 calls, 7 % near)
+/// ≈ 0.2 s on one core.
 
 #include <Eigen/Core>
 #include <array>
@@ -58,8 +63,9 @@ struct panel_geometry {
   /// A flat panel from 3 or 4 corners: a non-planar quadrilateral is projected onto its mean
   /// plane (normal along the cross product of the diagonals, through the corners' mean), as
   /// Hess and Smith do; the centroid is the area centroid of the projected polygon, l the unit
-  /// direction of the first edge (corner 0 to 1), m = n × l. Throws invalid_input for a count
-  /// other than 3 or 4, non-finite corners or a zero or negative area about n.
+  /// direction of the first edge of non-zero length (corner 0 to 1 unless they coincide),
+  /// m = n × l. A quadrilateral with two equal corners is its triangle. Throws invalid_input for
+  /// a count other than 3 or 4, non-finite corners or a zero area.
   STORESEP_DECL static panel_geometry from_corners(const Eigen::Vector3d* corners, int count);
 };
 
@@ -76,11 +82,12 @@ struct velocity_influence {
 /// The multipole switch distance in panel diameters. At 5 diameters the monopole + quadrupole
 /// differs from the closed forms by at most (measured over 2,000 directions; square / slender
 /// 10:1 quad / triangle, tests/aero_panel/influence_test.cpp "the multipole switch"):
-///   φ_σ: 5.8e-6 / 1.9e-5 / 4.5e-5 relative;
-///   φ_μ: 2.9e-5 / 3.7e-5 / 9.9e-5 of A/(4πR²) (its largest value at that distance);
-///   ∇φ_σ: 2.9e-5 / 9.6e-5 / 1.8e-4 relative;  ∇φ_μ: 8.7e-5 / 1.5e-4 / 2.5e-4 of 2A/(4πR³).
-/// The error falls as (diameter/R)³ (triangle) to (diameter/R)⁴ (centro-symmetric quads); the
-/// monopole alone would cost 1e-3 to 1e-2 (20 to 300 times more) for the same work within 2×.
+///   φ_σ: 5.5e-6 / 1.9e-5 / 4.5e-5 relative;
+///   φ_μ: 2.0e-5 / 4.0e-5 / 9.6e-5 of A/(4πR²) (its largest value at that distance);
+///   ∇φ_σ: 2.8e-5 / 9.5e-5 / 1.8e-4 relative;  ∇φ_μ: 7.1e-5 / 1.5e-4 / 2.4e-4 of 2A/(4πR³).
+/// The error falls as (diameter/R)³ (triangle) to (diameter/R)⁴ (centro-symmetric quads). The
+/// monopole alone errs by 1e-3 to 3e-3 in φ_σ there (20 to 300 times more) and would save only
+/// the quadrupole's ~25 flops per call.
 inline constexpr double default_far_field_factor = 5.0;
 
 /// Potentials at `point` of panel `p` (exact inside far_field_factor × diameter, else multipole;
