@@ -190,13 +190,23 @@ STORESEP_DECL std::vector<gradient_stencil> surface_gradient_stencils(const surf
                                                                       const std::vector<panel_geometry>& panels) {
   // Green–Gauss: ∇_s μ_i = (1/A_i) Σ_edges μ_e (t_e × n_i), t_e the edge vector (counter-clockwise
   // about n_i, so t × n is the outward edge normal times the edge length). μ_e interpolates the
-  // two panels by their distances to the edge midpoint; on a −1 edge (a trailing-edge cut, a
-  // free or an open edge) μ_e extrapolates the panel's least-squares gradient instead of
-  // differencing across it. Green–Gauss telescopes (Σ A_i ∇μ_i along a strip is the difference
-  // of its end values), so the integrated pressure load of a wing section carries its
-  // circulation even where the least-squares gradient of a clustered leading edge is poor.
+  // two panels by their distances to the edge midpoint. Nothing is differenced across a −1
+  // edge: at a trailing-edge cut μ_e = μ_i (the wake continues the panel's value: Morino's
+  // discrete Kutta condition μ_w = μ_upper − μ_lower), at a free or open edge μ_e extrapolates
+  // the panel's least-squares gradient. Green–Gauss telescopes (Σ A_i ∇μ_i along a chordwise
+  // strip is the difference of its end values), so a wing section's integrated pressure load
+  // carries exactly its wake's circulation even where the least-squares gradient of a
+  // clustered leading edge is poor.
   const std::size_t n = mesh.panel_count();
   std::vector<gradient_stencil> out(n);
+  auto is_trailing_edge = [&](std::size_t i, int a, int b) {
+    for (const component& c : mesh.components)
+      for (const trailing_edge_segment& te : c.trailing_edge)
+        if ((te.upper == static_cast<int>(i) || te.lower == static_cast<int>(i)) &&
+            ((te.vertex_a == a && te.vertex_b == b) || (te.vertex_a == b && te.vertex_b == a)))
+          return true;
+    return false;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     const panel_geometry& p = panels[i];
     const int corners = p.corner_count;
@@ -221,6 +231,9 @@ STORESEP_DECL std::vector<gradient_stencil> surface_gradient_stencils(const surf
         g.self_weight += wi * flux;
         g.index.push_back(j);
         g.weight.push_back((1.0 - wi) * flux);
+      } else if (is_trailing_edge(i, mesh.panels[i][static_cast<std::size_t>(k)],
+                                  mesh.panels[i][static_cast<std::size_t>((k + 1) % corners)])) {
+        g.self_weight += flux;  // the wake continues the panel's μ (Morino's discrete Kutta condition)
       } else {
         if (!ls) ls = least_squares_stencil(mesh, panels, i);
         // μ_e = μ_i + ∇μ_LS·(mid − c)
