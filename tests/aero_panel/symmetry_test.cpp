@@ -10,7 +10,10 @@
 #include <numbers>
 
 #include "solver_meshes.hpp"
+#include "storesep/aero/aircraft/aircraft_configuration.hpp"
 #include "storesep/aero/panel/panel_method.hpp"
+#include "storesep/aero/panel/paneling.hpp"
+#include "storesep/aero/store/generic_store.hpp"
 #include "storesep/aero/panel/pressure_loads.hpp"
 #include "storesep/core/units.hpp"
 
@@ -69,6 +72,43 @@ TEST_CASE("A store centred under a symmetric pylon at zero sideslip has no side 
     CHECK(P.force_A.y() == Approx(-N.force_A.y()).epsilon(1e-6));
     CHECK(P.force_A.z() == Approx(N.force_A.z()).epsilon(1e-6));
   }
+}
+
+TEST_CASE("The generic store under a centre pylon (paneling.hpp meshes) has no side force, roll or yaw at zero sideslip",
+          "[panel][solver][symmetry]") {
+  // A mirrored NACA 0010 wing, a NACA 0010 pylon at y = 0 hosted by it (its root open on the
+  // wing's lower surface), the generic store (thin cruciform fins) 0.05 m below the pylon, on
+  // panel-mesh's paneling; Mach 0.6, α 2°. Zero side force, roll and yaw to 1e-6 of q S L.
+  aero::aircraft::aircraft_configuration cfg;
+  const auto naca0010 = geometry::airfoil_section{geometry::camber_line::none(), geometry::thickness_distribution::naca_four_digit(), 0.10};
+  cfg.surfaces.push_back(geometry::lifting_surface::trapezoidal_wing("wing", Eigen::Vector3d::Zero(), 3.0, 1.5, 4.0,
+                                                                     30.0 * units::degree, 0.0, naca0010, true));
+  cfg.surfaces.back().spanwise_panels = 6;
+  cfg.surfaces.push_back(geometry::lifting_surface::pylon("pylon", Eigen::Vector3d(-0.8, 0.0, 0.0), 1.4, 0.3, naca0010, false));
+  cfg.surfaces.back().spanwise_panels = 2;
+  paneling_options o;
+  o.surface.chordwise = 6;
+  o.body.axial = 16;
+  o.body.circumferential = 12;
+  o.fins.chordwise = 3;
+  o.fins.spanwise = 2;
+  surface_mesh m = mesh_aircraft(cfg, o);
+  const geometry::store_geometry store = aero::generic_store_geometry();
+  const double radius = 0.5 * units::feet(1.6667);
+  const Eigen::Vector3d cg_A(-1.5 + 0.0, 0.0, 0.3 + 0.05 + radius);
+  append(m, placed(mesh_store(store, aero::generic_store_cg_station, o), Eigen::Matrix3d::Identity(), cg_A));
+  const panel_method pm(m, 0.6);
+  const double V = 200.0, q = 0.5 * 0.7 * V * V, alpha = 2.0 * units::degree;
+  onset_flow on;
+  on.freestream_A = -V * Eigen::Vector3d(std::cos(alpha), 0.0, std::sin(alpha));
+  const panel_solution s = pm.solve(on);
+  const pressure_loads L = integrate_pressure(m, s.pressure_coefficient, q, cg_A, true);
+  const double force_scale = q * std::numbers::pi * radius * radius, moment_scale = force_scale * store.body.length();
+  INFO(m.panel_count() << " panels; store force " << L.force_A.transpose() << " N, moment " << L.moment_A.transpose() << " N m");
+  REQUIRE(L.force_A.norm() > 1e-3 * force_scale);  // the wing and pylon load the store
+  CHECK(std::abs(L.force_A.y()) <= 1e-6 * force_scale);
+  CHECK(std::abs(L.moment_A.x()) <= 1e-6 * moment_scale);
+  CHECK(std::abs(L.moment_A.z()) <= 1e-6 * moment_scale);
 }
 
 }  // namespace STORESEP_UNITY_ID

@@ -11,6 +11,7 @@
 
 #include "storesep/aero/aircraft/compressibility.hpp"
 #include "storesep/aero/panel/detail/assembly.hpp"
+#include "storesep/aero/panel/mesh_checks.hpp"
 #include "storesep/aero/panel/panel_method.hpp"
 #include "storesep/core/error.hpp"
 #include "storesep/core/parallel_for.hpp"
@@ -227,6 +228,7 @@ STORESEP_DECL panel_method::panel_method(surface_mesh mesh_A, double mach, panel
           "a subsonic Mach number 0 <= M < 1 (Prandtl-Glauert / Goethert rule)");
   options.validate("panel_method");
   detail::check_mesh(mesh_A);
+  validate_mesh(mesh_A, "mesh");  // closure, edges, orientation, neighbours, trailing edges (mesh_checks.hpp)
   auto sys = std::make_shared<detail::panel_system>();
   sys->mesh = std::move(mesh_A);
   sys->mach = mach;
