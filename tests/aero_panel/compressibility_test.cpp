@@ -69,11 +69,12 @@ TEST_CASE("Goethert rule: the panel method's lift-slope ratio at M 0.5 and 0.8 f
 }
 
 TEST_CASE("Compressible solutions satisfy flow tangency on the true geometry and reduce to the incompressible at M 0",
-          "[panel][solver][compressibility]") {
+          "[panel][solver][compressibility][coarse_under_sanitizers]") {
   // σ' couples to μ through the surface gradient (exact linear theory): the physical surface
   // velocity q = V_rel + (u'_x/β, v', w') must then be tangent at every closed panel to round-off
   // of the linear solve.
-  const surface_mesh m = test::solver_meshes::spheroid(2.0, 0.4, 20, 16);
+  const int stations = full_or_coarse(20, 10), around = full_or_coarse(16, 8);
+  const surface_mesh m = test::solver_meshes::spheroid(2.0, 0.4, stations, around);
   onset_flow on;
   on.freestream_A = {-250.0, 10.0, -20.0};
   for (double mach : {0.0, 0.6, 0.85}) {
@@ -94,10 +95,10 @@ TEST_CASE("Compressible solutions satisfy flow tangency on the true geometry and
     onset_flow axial;
     axial.freestream_A = {-250.0, 0.0, 0.0};
     const double peak = panel_method(m, mach).solve(axial).pressure_coefficient_linear.minCoeff();
-    const double stretched = panel_method(test::solver_meshes::spheroid(2.0 / beta, 0.4, 20, 16), 0.0)
+    const double stretched = panel_method(test::solver_meshes::spheroid(2.0 / beta, 0.4, stations, around), 0.0)
                                  .solve(axial).pressure_coefficient_linear.minCoeff() / (beta * beta);
     INFO("M " << mach << ": Cp_lin min " << peak << ", Goethert " << stretched);
-    CHECK(peak == Approx(stretched).epsilon(tolerance));
+    CHECK(peak == Approx(stretched).epsilon(tolerance * (test::coarse_under_sanitizers ? 2.0 : 1.0)));
   }
 }
 

@@ -114,11 +114,12 @@ TEST_CASE("Panel method results are bit-identical for one and two threads", "[pa
   CHECK(va == vb);
 }
 
-TEST_CASE("The field velocity of the sphere solution matches the exact dipole field", "[panel][solver]") {
+TEST_CASE("The field velocity of the sphere solution matches the exact dipole field", "[panel][solver][coarse_under_sanitizers]") {
   // Outside the sphere the perturbation is the dipole u = (U R³/2) ∇(cos θ / r²); at 1.5 R
   // and beyond, the panel field is within the surface error (measured 0.2 % of U at 800 panels).
   const double R = 1.0, U = 10.0;
-  const surface_mesh m = test::solver_meshes::spheroid(R, R, 20, 40);
+  const int rings = full_or_coarse(20, 10);
+  const surface_mesh m = test::solver_meshes::spheroid(R, R, rings, 2 * rings);
   const panel_method pm(m, 0.0);
   onset_flow on;
   on.freestream_A = {-U, 0.0, 0.0};
@@ -129,7 +130,7 @@ TEST_CASE("The field velocity of the sphere solution matches the exact dipole fi
     const Eigen::Vector3d exact = -0.5 * U * R * R * R * (Eigen::Vector3d::UnitX() / (r * r * r) - 3.0 * p.x() * p / std::pow(r, 5));
     const Eigen::Vector3d u = pm.perturbation_velocity(s, p);
     INFO("at " << p.transpose() << ": panel " << u.transpose() << ", exact " << exact.transpose());
-    CHECK((u - exact).norm() <= 5e-3 * U);
+    CHECK((u - exact).norm() <= (test::coarse_under_sanitizers ? 2e-2 : 5e-3) * U);
   }
 }
 

@@ -16,6 +16,7 @@
 #include "storesep/aero/store/generic_store.hpp"
 #include "storesep/aero/panel/pressure_loads.hpp"
 #include "storesep/core/units.hpp"
+#include "support/coarse_settings.hpp"
 
 // Every test file is one namespace (tests/CMakeLists.txt: unity builds).
 namespace STORESEP_UNITY_ID {
@@ -34,14 +35,15 @@ surface_mesh store_under_pylon(double thickness) {
                                                     Eigen::Vector3d(0.3, 0.0, 0.1));
   m.components[0].name = "pylon";
   m.components[0].role = component_role::pylon;
-  const surface_mesh store = test::solver_meshes::spheroid(1.5, 0.18, 24, 16, Eigen::Vector3d(0.0, 0.0, 0.5), true);
+  const surface_mesh store = test::solver_meshes::spheroid(1.5, 0.18, test::full_or_coarse(24, 12), test::full_or_coarse(16, 8),
+                                                           Eigen::Vector3d(0.0, 0.0, 0.5), true);
   test::solver_meshes::append_mesh(m, store);
   return m;
 }
 }  // namespace
 
 TEST_CASE("A store centred under a symmetric pylon at zero sideslip has no side force, rolling or yawing moment",
-          "[panel][solver][symmetry]") {
+          "[panel][solver][symmetry][coarse_under_sanitizers]") {
   // The mesh is mirror-symmetric in y = 0 to round-off of cos/sin (the store's angles 2πk/n with
   // n even), so the solution is too: 1e-6 relative (brief P13) is far above the LU's round-off.
   const double V = 150.0, q = 0.5 * 1.0 * V * V;

@@ -84,7 +84,8 @@ TEST_CASE("A thin doublet-sheet wing has the vortex lattice's lift slope and spa
     const panel_method pm(test::solver_meshes::wing(p.root, p.tip, p.semispan, p.sweep, 0.0, chordwise, spanwise), 0.0);
     const double panel = panel_lift_slope(pm, p.area());
     const auto vlm_model = lattice(p, 0.0);
-    const double vlm = lattice_lift_slope(vlm_model), vlm_fine = lattice_lift_slope(lattice(p, 0.0, 16, 48));
+    const double vlm = lattice_lift_slope(vlm_model);
+    const double vlm_fine = lattice_lift_slope(lattice(p, 0.0, full_or_coarse(16, 8), full_or_coarse(48, 24)));
     WARN(p.name << ": C_La sheet " << panel << ", lattice " << vlm << " (16 x 48: " << vlm_fine << ", its own change "
                 << 100 * (vlm / vlm_fine - 1) << " %), sheet - lattice " << 100 * (panel / vlm - 1) << " %");
     CHECK(panel == Approx(vlm).epsilon(test::coarse_under_sanitizers ? 0.05 : 0.02));

@@ -24,13 +24,20 @@
 ///    q' = ∇'_s μ + σ' n' (n' the stretched normal) the Dirichlet source is
 ///    σ'_j = (−V_rel·n_j − w_j·∇'_s μ_j)/(n'_j·w_j): the tangential part couples σ' to μ through
 ///    the surface-gradient stencil (exact linear theory; at M = 0, w = n' and σ' = −V_rel·n).
-///  - **Surface velocity**: ∇_s μ by least squares over the panel's `neighbours` in its plane
-///    (never across a −1 edge), q = V_rel + u(∇_s μ + σ n); on thin sheets the mean velocity at
-///    the centroid ± ½∇_s μ (upper/lower).
-///  - **Pressure**: Cp = (|V_rel|² − |q|²)/V∞² (quasi-steady Bernoulli in A axes for a surface
-///    moving with V_rel ≠ u∞; 1 − q²/V∞² on fixed components; Katz & Plotkin eq. 13.28 without
-///    the −2 ∂φ/∂t/V∞² term, which the caller adds with `potential_rate`); at M > 0 the
-///    isentropic form of the same bracket; `pressure_coefficient_linear` −2 V_rel·u/V∞².
+///  - **Surface velocity** (closed components): the surface gradient ∇_s μ (Green–Gauss over the
+///    panel's edges with distance-weighted edge values from its `neighbours`; nothing is
+///    differenced across a −1 edge: μ_e = μ_i at a trailing-edge cut, least-squares extrapolation
+///    at other open edges; least squares on pole-fan triangles and their neighbours; see
+///    `detail::surface_gradient_stencils`), q = V_rel + u(∇'_s μ + σ' n').
+///  - **Pressure** (closed): Cp = (|V_rel|² − |q|²)/V∞² (quasi-steady Bernoulli in A axes for a
+///    surface moving with V_rel ≠ u∞; 1 − q²/V∞² on fixed components; Katz & Plotkin eq. 13.28
+///    without the −2 ∂φ/∂t/V∞² term, which the caller adds with `potential_rate`); at M > 0 the
+///    isentropic form of the same bracket (γ = 1.4); `pressure_coefficient_linear` −2 V_rel·u/V∞².
+///  - **Thin sheets**: `surface_velocity` is the mean of the two sides at the centroid (all
+///    singularities, the own panel's principal value); the load ΔCp = Cp_lower − Cp_upper comes
+///    from the Kutta–Joukowski force on the doublet rings' edges (the vortex lattice's force,
+///    which keeps the free leading edge's load): with the local mean velocity in
+///    `pressure_coefficient`, with V_rel in `pressure_coefficient_linear` (no isentropic form).
 ///
 /// One dense LU (Eigen::PartialPivLU, in place) of the doublet system serves every onset: the
 /// onset enters the right-hand side only (through the sources), so `solve` is const and
@@ -83,14 +90,17 @@ struct panel_solution {
   Eigen::Matrix3Xd surface_velocity;     ///< air velocity relative to the surface at each centroid, A axes [m/s]
                                          ///< (thin sheets: the mean of the two sides)
   Eigen::VectorXd pressure_coefficient;  ///< Cp per panel (isentropic when M > 0); thin sheets: ΔCp = Cp_lower − Cp_upper
-  Eigen::VectorXd pressure_coefficient_linear;  ///< −2 V_rel·u/V∞² (thin sheets: its ΔCp)
+                                         ///< (Kutta–Joukowski edge loads, see the file comment)
+  Eigen::VectorXd pressure_coefficient_linear;  ///< −2 V_rel·u/V∞² (thin sheets: the linear ΔCp)
   int pressure_kutta_iterations = 0;     ///< iterations the pressure-Kutta condition took (0: off)
   double pressure_kutta_residual = 0.0;  ///< max |ΔCp| over the trailing-edge segments after them
 };
 
 class panel_method {
  public:
-  /// Validates the mesh, the Mach number (0 <= M < 1) and the options, assembles and factorises.
+  /// Validates the Mach number (0 <= M < 1), the options and the mesh (`validate_mesh`,
+  /// mesh_checks.hpp), then assembles and factorises (memory: two N × N matrices, the LU and
+  /// the source influence).
   STORESEP_DECL panel_method(surface_mesh mesh_A, double mach, panel_method_options options = {});
 
   /// Strengths, surface velocities and pressures for one onset (|u∞| > 0). Const: thread-safe.

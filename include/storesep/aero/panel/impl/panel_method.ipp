@@ -288,6 +288,9 @@ STORESEP_DECL panel_method::panel_method(surface_mesh mesh_A, double mach, panel
 }
 
 STORESEP_DECL Eigen::VectorXd panel_method::potential_rate(const onset_flow& onset_rate) const {
+  require(onset_rate.freestream_A.allFinite() && onset_rate.store_velocity_A.allFinite() &&
+              onset_rate.store_rate_A.allFinite() && onset_rate.store_cg_A.allFinite(),
+          "onset_rate.freestream_A", onset_rate.freestream_A.transpose(), "finite onset rates");
   const Eigen::VectorXd s0 = sys_->base_sources(onset_rate);
   return sys_->lu->solve(sys_->rhs(onset_rate, s0));
 }
