@@ -13,8 +13,9 @@
 /// return principal values: φ_μ = 0 (the limits are ±½) and the normal source velocity 0 (the
 /// limits are ±½): the caller adds the side it wants. "On the plane" means |(P − c)·n| ≤
 /// 1e-12 (diameter + max|c_i|), the round-off of a point computed in another frame. On the plane
-/// outside the edges φ_μ and the normal source velocity are exactly 0. Points on an edge are not
-/// evaluated (the edge logarithm is infinite there).
+/// outside the edges φ_μ is exactly 0 and the normal source velocity 0 (exactly in the panel
+/// frame; its global components carry the frame's round-off). Points on an edge are not evaluated
+/// (the edge logarithm is infinite there).
 ///
 /// Near field: exact closed forms in the panel frame (l, m, n), per edge k from corner a to b
 /// with ξ, η the in-plane components of Q − P, r_k = |Q_k − P|, d the edge length,
@@ -26,7 +27,7 @@
 ///   ∇φ_μ = the vortex ring of circulation −1 counter-clockwise about n (Biot–Savart of the edges;
 ///   K&P §10.4.2 with this sign convention).
 /// Near an edge r_a + r_b − d and the vortex segment's r_a r_b + q_a·q_b are formed from
-/// |q_a × q_b|² without cancellation: full precision (1e-12 measured) down to 1e-8 edge lengths
+/// |q_a × q_b|² without cancellation: full precision (measured ≤ 2e-14) down to 1e-8 edge lengths
 /// from an edge, where the textbook difference would have lost all digits.
 /// Far field, |P − c| > far_field_factor × diameter: the multipole expansion about the centroid c
 /// to the quadrupole (the dipole term vanishes about c): point source A and point doublet A n
@@ -34,9 +35,9 @@
 /// `default_far_field_factor`.
 ///
 /// Cost (benchmarks/aero_panel_kernel_bench.cpp, GCC 12 -O3, one core of a 2.1 GHz Xeon, CPU
-/// time): near field potential_at ≈ 75 ns, velocity_at ≈ 95 ns (the 4 logarithms are 2/3 of it);
-/// far field ≈ 7 ns and 15 ns; a 3,000-panel potential matrix pair (9e6 calls, 7 % near)
-/// ≈ 0.2 s on one core.
+/// time; the machine was shared, so ±50 %): near field potential_at ≈ 80 ns, velocity_at ≈ 100 ns
+/// (the 4 logarithms and the atan2 are 2/3 of it); far field ≈ 7 ns and 15 ns; a 3,000-panel
+/// potential matrix pair (9e6 calls, 7 % near) 0.2 s (quiet) to 0.7 s (loaded) on one core.
 
 #include <Eigen/Core>
 #include <array>

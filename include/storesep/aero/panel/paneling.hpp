@@ -40,7 +40,8 @@
 ///    a). Open (blunt) trailing edges, e.g. the published NACA 4-digit a₄ = 0.1015 (0.21 τ thick),
 ///    are closed by a flat base strip of `tip_rings` panels per strip between the upper and the
 ///    lower trailing-edge nodes; the wake then leaves from the upper trailing-edge corner (the
-///    segment's `lower` is the lower surface's last panel; the base panels carry no wake).
+///    segment's `lower` is the lower surface's last panel; the base panels carry no wake, and
+///    `neighbours` are −1 across the upper trailing-edge edge, the cut).
 ///    A surface whose sections mix sharp and open trailing edges is refused.
 ///  - Zero thickness (thickness_ratio = 0 at every section) gives a thin sheet on the mean
 ///    surface (surface_type::thin, trailing-edge `lower` = −1), its normal on the upper (û) side.
@@ -49,8 +50,10 @@
 /// Store fins (fin_set.hpp): fin k's span direction is e_k = (0, sin φ_k, cos φ_k) (B), its
 /// chord runs aft along −x_B, its planform is the trapezoid of `trapezoidal_planform`. A point
 /// at span fraction η ∈ [0, 1] and chord fraction f is at station ξ = x_le + η s tan Λ_LE +
-/// f c(η) and radial distance ρ = (1 − η) ρ_root(ξ) + η (r_mid + s), with ρ_root on the body
-/// surface at ξ and r_mid the body radius at the root mid-chord (so the tip is straight).
+/// f c(η) and radial distance ρ = (1 − η) ρ_root(f) + η (r_mid + s), with ρ_root on the body
+/// surface at the root's station x_le + f c_r (√(r² − z²) for a thick fin's surface point at
+/// half-thickness z) and r_mid the body radius at the root mid-chord: points of equal f are
+/// joined by straight lines from root to tip, and the tip is straight.
 /// Thin fins (default) are sheets whose upper side is û = (−x_B) × e_k; thick fins use a NACA
 /// 00xx section (closed trailing edge, a₄ = 0.1036) of `fin_paneling::thickness_ratio`, their
 /// root loop on the body surface, left open (host = the store body component).
@@ -136,7 +139,8 @@ STORESEP_DECL surface_mesh mesh_revolution(std::string name, component_role role
                                            const std::vector<double>& radius, int circumferential,
                                            const Eigen::Vector3d& nose, const Eigen::Vector3d& aft_axis);
 
-/// A fuselage, rack or neighbouring store in A axes (role from its `body_kind`).
+/// A fuselage, rack or neighbouring store in A axes (role fuselage, rack, or other for a
+/// neighbouring store: store_body is the moving store's, `mesh_store`).
 STORESEP_DECL surface_mesh mesh_placed_body(const geometry::placed_body& body, const body_paneling& paneling);
 
 /// A wing or pylon in A axes (one component, two for a mirrored surface that is not joined at
@@ -151,15 +155,15 @@ STORESEP_DECL surface_mesh mesh_lifting_surface(const geometry::lifting_surface&
                                                 const geometry::lifting_surface* host = nullptr,
                                                 int host_component = -1);
 
-/// The aircraft in A axes: its surfaces in order (wings first, then pylons, each placed on the
-/// wing whose chord surface its root touches), then its bodies.
+/// The aircraft in A axes: its wings, then its pylons (each placed on the wing whose chord
+/// surface its root touches), then its bodies. The result passes `validate_mesh` (checked).
 /// @throws invalid_input naming "aircraft.surfaces[i]..." or "paneling...".
 STORESEP_DECL surface_mesh mesh_aircraft(const aircraft::aircraft_configuration& aircraft,
                                          const paneling_options& paneling);
 
 /// A store in its body axes B (x forward to the nose, y starboard, z down), origin at the CG
 /// `cg_station` metres aft of the nose tip: the body (component 0), then each fin of each fin
-/// set ("fins[i].fin[k]"); every component has on_store = true.
+/// set ("fins[i][k]"); every component has on_store = true. The result passes `validate_mesh`.
 STORESEP_DECL surface_mesh mesh_store(const geometry::store_geometry& store, double cg_station,
                                       const paneling_options& paneling);
 
