@@ -134,8 +134,8 @@ TEST_CASE("Thick wings tend to the vortex lattice's lift slope as t/c -> 0 (0.12
   // is extrapolated linearly from t/c 0.06 and 0.03 to 0 and compared with the 8 × 24 lattice
   // (whose own discretisation error is 0.6 %, see the thin-sheet test), two ways:
   //  - the wake's circulation (Trefftz plane, C_L = 2 ∫Γ dy/(V S)): within 3 % (brief §4.1);
-  //    measured 1 to 1.6 % above the lattice;
-  //  - the integrated surface pressure: within 4 %, measured 2.3 to 3.3 % above. Flat panels
+  //    measured 0.7 to 1.3 % above the lattice;
+  //  - the integrated surface pressure: within 4 %, measured 2.7 to 3.3 % above. Flat panels
   //    with a Green–Gauss gradient integrate the leading-edge suction peak with a first-order
   //    error (1.9 % over the wake's lift at 10 panels per side, 1.3 % at 16; scripts in the
   //    solver's report): the pressure lift is the weaker of the two figures.
@@ -177,7 +177,7 @@ TEST_CASE("The pressure-Kutta iteration closes the trailing-edge pressure jump a
           "[panel][solver][thin_wing]") {
   // Design brief P1: Morino's linear Kutta condition leaves a ΔCp at a thick trailing edge; the
   // Newton iteration on the wake doublets drives it to round-off; subcritically C_L moves < 2 %.
-  // (t/c 0.06 with 12 panels per side: measured 0.5 % to 1.3 % at 8 to 16 panels; at t/c 0.12 the
+  // (t/c 0.06 with 12 panels per side: measured 1.1 %, 0.5 % to 1.3 % at 8 to 16 panels; at t/c 0.12 the
   // closed trailing edge's wedge moves C_L by 4 to 6 %, beyond P1's bound: the solver's report.)
   const planform& p = planforms[2];
   const surface_mesh m = test::solver_meshes::wing(p.root, p.tip, p.semispan, p.sweep, 0.06, 12, 6);
