@@ -24,7 +24,7 @@ using storesep::test::full_or_coarse;
 TEST_CASE("An accelerating sphere feels its added mass 1/2 rho (4/3) pi R^3 through the unsteady Bernoulli pressure",
           "[panel][solver][coarse_under_sanitizers]") {
   // Tolerance ±1 % (brief §4.1). The force is ρ ∫ ∂φ/∂t n dS over flat panels inscribed in the
-  // sphere: measured −0.65 % at 800 panels, falling at second order with the paneling (the
+  // sphere: measured −0.65 % at 800 panels, −0.33 % at 1,568 (second order in the paneling; the
   // surface potential converges like the sphere test's, 2.1e-4 U R at 1,568 panels).
   const double R = 0.4, rho = 1.2;
   const int rings = full_or_coarse(28, 12);
