@@ -84,6 +84,28 @@ if(STORESEP_SANITIZE)
   target_compile_definitions(storesep_warnings INTERFACE STORESEP_SANITIZER_BUILD)
 endif()
 
+# STORESEP_NATIVE: our own binaries (storesep_compiled, tests, benchmarks, examples: all link
+# storesep_warnings) are compiled for the build machine's instruction set. The default is the
+# x86-64 baseline (SSE2), where the flowfield kernels (aero/aircraft/detail/singularity_kernels.hpp,
+# fixed-size Eigen blocks of 8) run 2-wide; AVX2/AVX-512 widen them and Eigen's LU uses FMA.
+# Results agree with the default build to round-off only (FMA contraction changes the last bits;
+# bit-identity holds within one build). The installed interface never carries -march (this
+# target is BUILD_INTERFACE only): consumers choose their own flags; but a storesep::compiled
+# archive installed from a native build runs only on CPUs with the build machine's instruction set.
+# GCC 12 reports a false -Wmaybe-uninitialized and -Wuninitialized inside its own AVX-512
+# intrinsics (reached from Eigen's predux), so those warnings are off in this opt-in build.
+# STORESEP_BENCH_NATIVE (once: storesep_bench alone, whose kernels were in the SSE2 library) is
+# kept as an alias of STORESEP_NATIVE.
+option(STORESEP_NATIVE       "Compile the project's own targets with -march=native (never the installed interface)" OFF)
+option(STORESEP_BENCH_NATIVE "Deprecated alias of STORESEP_NATIVE"                                   OFF)
+if(STORESEP_BENCH_NATIVE AND NOT STORESEP_NATIVE)
+  message(DEPRECATION "STORESEP_BENCH_NATIVE is an alias of STORESEP_NATIVE (the whole project): use -DSTORESEP_NATIVE=ON")
+  set(STORESEP_NATIVE ON)
+endif()
+if(STORESEP_NATIVE)
+  target_compile_options(storesep_warnings INTERFACE -march=native -Wno-maybe-uninitialized -Wno-uninitialized)
+endif()
+
 # nlohmann-json: the case-file reader (include/storesep/io/case_file/, optional for library
 # users) needs it; our runner programs and their tests do, so it is required only for those.
 if(STORESEP_BUILD_TESTS OR STORESEP_BUILD_EXAMPLES OR STORESEP_BUILD_FUZZ)

@@ -19,13 +19,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   target_compile_options(storesep_bench PRIVATE -O2)
 endif()
 
-# Opt-in: compile the benchmarks for the build machine's CPU. The flowfield kernels
-# (aero/aircraft/detail/singularity_kernels.hpp) are written as fixed-size Eigen blocks of 8
-# and run 2-wide with the default x86-64 baseline (SSE2); AVX2 or AVX-512 widen them. The
-# library's physics is unchanged; results differ at round-off only. GCC 12 reports a false
-# -Wmaybe-uninitialized and -Wuninitialized inside its own AVX-512 intrinsics (reached
-# from Eigen's predux), so those warnings are off for this opt-in build.
-option(STORESEP_BENCH_NATIVE "Compile storesep_bench with -march=native" OFF)
-if(STORESEP_BENCH_NATIVE)
-  target_compile_options(storesep_bench PRIVATE -march=native -Wno-maybe-uninitialized -Wno-uninitialized)
-endif()
+# For the build machine's instruction set, configure the whole project with -DSTORESEP_NATIVE=ON
+# (top-level CMakeLists.txt; STORESEP_BENCH_NATIVE is its alias): the kernels being timed live in
+# storesep_compiled, so compiling this binary alone natively would not change them.

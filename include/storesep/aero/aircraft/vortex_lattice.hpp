@@ -100,7 +100,8 @@ STORESEP_DECL horseshoe_system build_horseshoes(const std::vector<lattice_panel>
                                                 const gothert_frame& frame, double core_fraction);
 
 /// A_ij = w_i · Σ_{k: owner k = j} sign_k q_k(P_i), the normal velocity at control point i per
-/// unit Γ_j (physical, i.e. with the Göthert weights).
+/// unit Γ_j (physical, i.e. with the Göthert weights). Written once into the returned matrix,
+/// which `aircraft_model` then factorises in place.
 STORESEP_DECL Eigen::MatrixXd influence_matrix(const horseshoe_system& h,
                                                const std::vector<lattice_panel>& panels,
                                                const gothert_frame& frame);

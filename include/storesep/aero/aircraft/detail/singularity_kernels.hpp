@@ -4,6 +4,8 @@
 /// arrays and evaluated a block of `simd_block` elements at a time with fixed-size Eigen arrays
 /// (explicit SIMD for +, ×, ÷ and √; a plain loop would not vectorise √ under -fmath-errno).
 /// Arrays are padded to a multiple of the block with harmless elements of zero strength.
+/// The kernels and their loops are [[gnu::flatten]]: GCC would leave some of the blocks' Eigen
+/// assignments out of line (a call per 8-wide operation, a fifth of the kernels' time).
 ///
 /// All coordinates are in the Göthert-stretched frame (x' = x/β, `compressibility.hpp`).
 ///
@@ -23,6 +25,10 @@
 /// Each element has THREE cores: one per trailing leg (A and B) and one for the bound segment,
 /// so that the caller can give coincident legs of neighbouring horseshoes identical cores: their
 /// circulations then cancel exactly, as for singular filaments (`vortex_lattice.hpp`).
+/// Evaluated as q_AB = (r₁×r₂) |r₁×r₂|² (|r₂| r₀·r₁ − |r₁| r₀·r₂) / (4π |r₁||r₂| d_AB) and
+/// q_leg = (0, r_z, −r_y) (|r| − r_x) h² / (4π |r| d_leg) with h² = r_y² + r_z² and d the cores'
+/// denominators: two square roots and ONE division per pair (the reciprocal of the product of
+/// the five denominators, shared); the line kernels below likewise share one reciprocal per pair.
 
 /// Line source of length L from A along unit e, strength density m per unit length (volume
 /// flux per length); with ξ₁ = r₁·e, ξ₂ = ξ₁ − L, ρ² = |r₁|² − ξ₁² + δ² (δ a core radius) and
@@ -36,6 +42,7 @@
 ///   J₃ = (ξ₁/R₁ − ξ₂/R₂)/ρ²,   J₅ = [s(2s² + 3ρ²)/(3ρ⁴R³)]_{ξ₂}^{ξ₁},   K₅ = (1/R₂³ − 1/R₁³)/3.
 
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -50,6 +57,7 @@ inline Eigen::Index padded_size(Eigen::Index n) {
 }
 
 inline constexpr double inv_4pi = 0.25 / std::numbers::pi;
+inline constexpr double third = 1.0 / 3.0;
 /// Added to squared distances before a square root so that 0/0 cannot occur at an end point [m²].
 inline constexpr double tiny_length2 = 1e-24;
 
@@ -81,26 +89,36 @@ struct horseshoe_elements {
   }
 
   /// Velocities of unit-circulation elements k..k+block−1 at point p.
-  void block(Eigen::Index k, double px, double py, double pz, block_array& qx, block_array& qy,
+  [[gnu::flatten]] void block(Eigen::Index k, double px, double py, double pz, block_array& qx, block_array& qy,
              block_array& qz) const {
     const block_array r1x = px - block_map(ax.data() + k), r1y = py - block_map(ay.data() + k),
                       r1z = pz - block_map(az.data() + k);
     const block_array r2x = px - block_map(bx.data() + k), r2y = py - block_map(by.data() + k),
                       r2z = pz - block_map(bz.data() + k);
     const block_array h1 = r1y.square() + r1z.square(), h2 = r2y.square() + r2z.square();
-    const block_array inv1 = (h1 + r1x.square() + tiny_length2).rsqrt();
-    const block_array inv2 = (h2 + r2x.square() + tiny_length2).rsqrt();
+    const block_array s1 = (h1 + r1x.square() + tiny_length2).sqrt();  // |r1|
+    const block_array s2 = (h2 + r2x.square() + tiny_length2).sqrt();  // |r2|
     // bound segment: r0 = r1 - r2 = B - A
     const block_array cx = r1y * r2z - r1z * r2y, cy = r1z * r2x - r1x * r2z,
                       cz = r1x * r2y - r1y * r2x;
     const block_array c2 = cx.square() + cy.square() + cz.square();
     const block_array r0x = r1x - r2x, r0y = r1y - r2y, r0z = r1z - r2z;
-    const block_array along = r0x * (r1x * inv1 - r2x * inv2) + r0y * (r1y * inv1 - r2y * inv2) +
-                              r0z * (r1z * inv1 - r2z * inv2);
-    const block_array kb = inv_4pi * along * c2 / (c2.square() + block_map(bound_core4.data() + k));
-    // trailing legs (vorticity along -x from B, along +x into A)
-    const block_array ka = inv_4pi * (1.0 - r1x * inv1) * h1 / (h1.square() + block_map(leg_a_core4.data() + k));
-    const block_array kB = inv_4pi * (1.0 - r2x * inv2) * h2 / (h2.square() + block_map(leg_b_core4.data() + k));
+    // |r1||r2| r0·(r1/|r1| − r2/|r2|)
+    const block_array along = (r0x * r1x + r0y * r1y + r0z * r1z) * s2 - (r0x * r2x + r0y * r2y + r0z * r2z) * s1;
+    // the cores' denominators: bound segment, leg from A, leg from B
+    const block_array db = c2.square() + block_map(bound_core4.data() + k);
+    const block_array da = h1.square() + block_map(leg_a_core4.data() + k);
+    const block_array dB = h2.square() + block_map(leg_b_core4.data() + k);
+    // one reciprocal for the five denominators |r1|, |r2|, db, da, dB: their product grows as
+    // |r|^18 and is bounded below by |r| ≥ 1e-12 m and the cores' r_c^4 and (r_c|r0|)^4, so it
+    // stays far inside the double range (1e-308..1e308) for lattices in metres
+    const block_array legs = da * dB;
+    const block_array t = inv_4pi / ((s1 * s2) * (legs * db));
+    const block_array t_db = t * db;
+    const block_array kb = along * c2 * (t * legs);          // inv_4pi r0·(r1/|r1| − r2/|r2|) c2/db
+    // trailing legs (vorticity along -x from B, along +x into A): inv_4pi (1 − r_x/|r|) h/d
+    const block_array ka = (s1 - r1x) * h1 * (t_db * s2 * dB);
+    const block_array kB = (s2 - r2x) * h2 * (t_db * s1 * da);
     qx = kb * cx;
     qy = kb * cy + kB * r2z - ka * r1z;
     qz = kb * cz - kB * r2y + ka * r1y;
@@ -136,7 +154,7 @@ struct line_segments {
 /// Straight line sources of constant strength density (unit-strength kernels).
 struct line_source_elements : line_segments {
 
-  void block(Eigen::Index k, double px, double py, double pz, block_array& qx, block_array& qy,
+  [[gnu::flatten]] void block(Eigen::Index k, double px, double py, double pz, block_array& qx, block_array& qy,
              block_array& qz) const {
     const block_array r1x = px - block_map(ax.data() + k), r1y = py - block_map(ay.data() + k),
                       r1z = pz - block_map(az.data() + k);
@@ -168,7 +186,7 @@ struct line_doublet_elements : line_segments {
   }
 
   /// Velocities of elements k..k+block−1 with their own strengths μ at point p.
-  void block(Eigen::Index k, double px, double py, double pz, block_array& qx, block_array& qy,
+  [[gnu::flatten]] void block(Eigen::Index k, double px, double py, double pz, block_array& qx, block_array& qy,
              block_array& qz) const {
     const block_array r1x = px - block_map(ax.data() + k), r1y = py - block_map(ay.data() + k),
                       r1z = pz - block_map(az.data() + k);
@@ -178,14 +196,15 @@ struct line_doublet_elements : line_segments {
     const block_array xi2 = xi1 - block_map(length.data() + k);
     const block_array rvx = r1x - xi1 * exk, rvy = r1y - xi1 * eyk, rvz = r1z - xi1 * ezk;
     const block_array rho2 = rvx.square() + rvy.square() + rvz.square() + block_map(core2.data() + k);
-    const block_array inv1 = (xi1.square() + rho2).rsqrt(), inv2 = (xi2.square() + rho2).rsqrt();
+    const block_array R1 = (xi1.square() + rho2).sqrt(), R2 = (xi2.square() + rho2).sqrt();
+    const block_array t = 1.0 / (R1 * R2 * rho2);  // one reciprocal for 1/R1, 1/R2, 1/rho2
+    const block_array inv1 = t * R2 * rho2, inv2 = t * R1 * rho2, inv_rho2 = t * R1 * R2;
     const block_array inv1_3 = inv1 * inv1 * inv1, inv2_3 = inv2 * inv2 * inv2;
-    const block_array inv_rho2 = 1.0 / rho2;
     const block_array j3 = (xi1 * inv1 - xi2 * inv2) * inv_rho2;
     const block_array j5 = (xi1 * (2.0 * xi1.square() + 3.0 * rho2) * inv1_3 -
                             xi2 * (2.0 * xi2.square() + 3.0 * rho2) * inv2_3) *
-                           (inv_rho2 * inv_rho2 / 3.0);
-    const block_array k5 = (inv2_3 - inv1_3) / 3.0;
+                           (inv_rho2 * inv_rho2 * third);
+    const block_array k5 = (inv2_3 - inv1_3) * third;
     const block_array mx = block_map(mux.data() + k), my = block_map(muy.data() + k),
                       mz = block_map(muz.data() + k);
     const block_array mdot = 3.0 * (mx * rvx + my * rvy + mz * rvz);
@@ -197,7 +216,7 @@ struct line_doublet_elements : line_segments {
 
 /// Σ_k g_k q_k(p) for elements with unit kernels and strengths g (padded to the block).
 template <class Elements>
-Eigen::Vector3d induced_velocity(const Elements& e, const Eigen::ArrayXd& strength,
+[[gnu::flatten]] Eigen::Vector3d induced_velocity(const Elements& e, const Eigen::ArrayXd& strength,
                                  const Eigen::Vector3d& p) {
   block_array su = block_array::Zero(), sv = block_array::Zero(), sw = block_array::Zero();
   block_array qx, qy, qz;
@@ -211,8 +230,31 @@ Eigen::Vector3d induced_velocity(const Elements& e, const Eigen::ArrayXd& streng
   return {su.sum(), sv.sum(), sw.sum()};
 }
 
+/// The three sums Σ_k g_{c,k} q_k(p), c = 0, 1, 2 (columns of the result), in one pass over the
+/// kernels: column c holds the sums of induced_velocity(e, g[c], p), in the same order.
+template <class Elements>
+[[gnu::flatten]] Eigen::Matrix3d induced_velocities(const Elements& e, const std::array<Eigen::ArrayXd, 3>& g,
+                                   const Eigen::Vector3d& p) {
+  std::array<block_array, 9> s;  // s[3c + axis]
+  for (block_array& a : s) a.setZero();
+  block_array qx, qy, qz;
+  for (Eigen::Index k = 0; k < e.padded(); k += simd_block) {
+    e.block(k, p.x(), p.y(), p.z(), qx, qy, qz);
+    for (std::size_t c = 0; c < 3; ++c) {
+      const block_array gc = block_map(g[c].data() + k);
+      s[3 * c] += gc * qx;
+      s[3 * c + 1] += gc * qy;
+      s[3 * c + 2] += gc * qz;
+    }
+  }
+  Eigen::Matrix3d out;
+  for (Eigen::Index c = 0; c < 3; ++c)
+    for (Eigen::Index axis = 0; axis < 3; ++axis) out(axis, c) = s[std::size_t(3 * c + axis)].sum();
+  return out;
+}
+
 /// Σ_k q_k(p) for line doublets (strengths inside the elements).
-inline Eigen::Vector3d induced_velocity(const line_doublet_elements& e, const Eigen::Vector3d& p) {
+[[gnu::flatten]] inline Eigen::Vector3d induced_velocity(const line_doublet_elements& e, const Eigen::Vector3d& p) {
   block_array su = block_array::Zero(), sv = block_array::Zero(), sw = block_array::Zero();
   block_array qx, qy, qz;
   for (Eigen::Index k = 0; k < e.padded(); k += simd_block) {
@@ -227,7 +269,7 @@ inline Eigen::Vector3d induced_velocity(const line_doublet_elements& e, const Ei
 /// out[k] = w · q_k(p) for every (unit-strength) element: one row of an influence matrix, with
 /// w the (compressibility-scaled) normal of the control point. `out` holds `e.padded()` values.
 template <class Elements>
-void normal_wash_row(const Elements& e, const Eigen::Vector3d& p, const Eigen::Vector3d& w,
+[[gnu::flatten]] void normal_wash_row(const Elements& e, const Eigen::Vector3d& p, const Eigen::Vector3d& w,
                      double* out) {
   block_array qx, qy, qz;
   for (Eigen::Index k = 0; k < e.padded(); k += simd_block) {

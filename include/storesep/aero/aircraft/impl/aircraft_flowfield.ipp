@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -21,6 +22,15 @@ STORESEP_DECL Eigen::ArrayXd padded(const Eigen::VectorXd& v, Eigen::Index padde
   a.head(v.size()) = v.array();
   return a;
 }
+
+/// The LU factorisation of a matrix it takes over, in place: Eigen's compute(const EigenBase&)
+/// would copy its argument into the factorisation's own storage.
+struct in_place_lu : Eigen::PartialPivLU<Eigen::MatrixXd> {
+  explicit in_place_lu(Eigen::MatrixXd&& matrix) {
+    m_lu = std::move(matrix);
+    compute();
+  }
+};
 
 }  // namespace storesep::aero::aircraft::detail
 
@@ -236,7 +246,7 @@ STORESEP_DECL aircraft_model::aircraft_model(aircraft_configuration configuratio
   // lattice: influence matrix, factorised once for this Mach number
   s->horseshoes = build_horseshoes(s->panels, c.surfaces, fuselage, s->frame, options.vortex_core_fraction);
   const Eigen::Index n = s->horseshoes.unknowns;
-  if (n > 0) s->lu.compute(influence_matrix(s->horseshoes, s->panels, s->frame));
+  if (n > 0) s->lu = detail::in_place_lu(influence_matrix(s->horseshoes, s->panels, s->frame));
 
   // thickness source lines
   if (options.thickness_sources) s->thickness = build_thickness_sources(s->panels, s->frame);
@@ -265,27 +275,37 @@ STORESEP_DECL aircraft_model::aircraft_model(aircraft_configuration configuratio
                                                          s->frame, options.body_sources)
                                  : Eigen::MatrixXd(0, 3);
 
-  // right-hand sides for u∞ = x̂, ŷ, ẑ: −u∞·n − w·(thickness + body velocity)
+  // right-hand sides for u∞ = x̂, ŷ, ẑ (columns): −u∞·n − w·(thickness + body velocity), each
+  // source kernel evaluated once for the three columns
   if (n > 0) {
-    Eigen::MatrixXd rhs(n, 3);
+    std::array<Eigen::ArrayXd, 3> mt, mb;
+    std::array<detail::line_doublet_elements, 3> dbl;
     for (int col = 0; col < 3; ++col) {
+      const std::size_t c = static_cast<std::size_t>(col);
       const Eigen::Vector3d u = Eigen::Vector3d::Unit(col);
-      const Eigen::ArrayXd mt = detail::padded(s->thickness.unit_strength.col(col), s->thickness.elements.padded());
-      const Eigen::ArrayXd mb = detail::padded(s->body_unit_strength.col(col), s->body_sources.padded());
-      detail::line_doublet_elements dbl = s->body_doublets;
+      mt[c] = detail::padded(s->thickness.unit_strength.col(col), s->thickness.elements.padded());
+      mb[c] = detail::padded(s->body_unit_strength.col(col), s->body_sources.padded());
+      dbl[c] = s->body_doublets;
       for (std::size_t k = 0; k < s->doublet_map.size(); ++k) {
         const Eigen::Vector3d mu = s->doublet_map[k] * u;
         const Eigen::Index i = static_cast<Eigen::Index>(k);
-        dbl.mux[i] = mu.x(), dbl.muy[i] = mu.y(), dbl.muz[i] = mu.z();
+        dbl[c].mux[i] = mu.x(), dbl[c].muy[i] = mu.y(), dbl[c].muz[i] = mu.z();
       }
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const lattice_panel& p = s->panels[static_cast<std::size_t>(i)];
-        const Eigen::Vector3d cp = s->frame.to_stretched(p.control_point);
-        Eigen::Vector3d q = Eigen::Vector3d::Zero();
-        if (s->thickness.elements.count > 0) q += detail::induced_velocity(s->thickness.elements, mt, cp);
-        if (nb > 0) q += detail::induced_velocity(s->body_sources, mb, cp) + detail::induced_velocity(dbl, cp);
-        rhs(i, col) = -u.dot(p.normal) - q.dot(s->frame.normal_weight(p.normal));
+    }
+    Eigen::MatrixXd rhs(n, 3);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const lattice_panel& p = s->panels[static_cast<std::size_t>(i)];
+      const Eigen::Vector3d cp = s->frame.to_stretched(p.control_point);
+      Eigen::Matrix3d q = Eigen::Matrix3d::Zero();  // column c: the velocity for u∞ = unit c
+      if (s->thickness.elements.count > 0) q += detail::induced_velocities(s->thickness.elements, mt, cp);
+      if (nb > 0) {
+        const Eigen::Matrix3d qb = detail::induced_velocities(s->body_sources, mb, cp);
+        for (int col = 0; col < 3; ++col)
+          q.col(col) += qb.col(col) + detail::induced_velocity(dbl[static_cast<std::size_t>(col)], cp);
       }
+      const Eigen::Vector3d w = s->frame.normal_weight(p.normal);
+      for (int col = 0; col < 3; ++col)
+        rhs(i, col) = -Eigen::Vector3d::Unit(col).dot(p.normal) - q.col(col).dot(w);
     }
     s->circulation_unit = s->lu.solve(rhs);
   } else {

@@ -128,17 +128,26 @@ STORESEP_DECL Eigen::MatrixXd influence_matrix(const horseshoe_system& h,
                                                const std::vector<lattice_panel>& panels,
                                                const gothert_frame& frame) {
   const Eigen::Index n = h.unknowns;
-  Eigen::MatrixXd At(n, n);  // column i = row i of A (column-major fill)
-  Eigen::VectorXd row(h.elements.padded());
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const lattice_panel& p = panels[static_cast<std::size_t>(i)];
-    detail::normal_wash_row(h.elements, frame.to_stretched(p.control_point),
-                            frame.normal_weight(p.normal), row.data());
-    At.col(i) = row.head(n);
-    for (Eigen::Index k = n; k < n + h.images; ++k)
-      At(h.owner[static_cast<std::size_t>(k)], i) += h.sign[static_cast<std::size_t>(k)] * row[k];
+  Eigen::MatrixXd A(n, n);  // written once, in place: no zero fill, no transposed copy
+  // A tile of control points at a time: their rows of normal wash over all elements (columns
+  // of `rows`, contiguous per control point), then written into A's columns (contiguous runs).
+  constexpr Eigen::Index tile = 8;
+  Eigen::MatrixXd rows(h.elements.padded(), tile);
+  for (Eigen::Index i0 = 0; i0 < n; i0 += tile) {
+    const Eigen::Index m = std::min(tile, n - i0);
+    for (Eigen::Index t = 0; t < m; ++t) {
+      const lattice_panel& p = panels[static_cast<std::size_t>(i0 + t)];
+      detail::normal_wash_row(h.elements, frame.to_stretched(p.control_point),
+                              frame.normal_weight(p.normal), rows.col(t).data());
+    }
+    A.middleRows(i0, m) = rows.topLeftCorner(n, m).transpose();
+    for (Eigen::Index k = n; k < n + h.images; ++k) {
+      const Eigen::Index j = h.owner[static_cast<std::size_t>(k)];
+      const double sign = h.sign[static_cast<std::size_t>(k)];
+      for (Eigen::Index t = 0; t < m; ++t) A(i0 + t, j) += sign * rows(k, t);
+    }
   }
-  return At.transpose();
+  return A;
 }
 
 }  // namespace storesep::aero::aircraft
