@@ -18,20 +18,24 @@ using aero::aircraft::model_options;
 
 namespace {
 /// Prandtl's lifting-line lift slope of a rectangular wing (Glauert's odd sine series with
-/// collocation, section slope 2π; Anderson, "Fundamentals of Aerodynamics", §5.3.2).
+/// collocation, section slope 2π; Anderson, "Fundamentals of Aerodynamics", §5.3.2). The load is
+/// symmetric, so the points lie on one half span, θ in (0, π/2]: on the full span θ and π − θ
+/// give the same equation for odd terms, a rank-deficient system whose least-squares answer
+/// moved with round-off (A = 6: 4.532 /rad in the default build, 4.517 with -march=native);
+/// this one converges to 4.5304 in both.
 double lifting_line_rectangular(double aspect_ratio, int terms = 60) {
   const double mu = 2.0 * std::numbers::pi / (4.0 * aspect_ratio);
   Eigen::MatrixXd M(terms, terms);
   Eigen::VectorXd r(terms);
   for (int i = 0; i < terms; ++i) {
-    const double th = std::numbers::pi * (i + 1) / (terms + 1);
+    const double th = 0.5 * std::numbers::pi * (i + 1) / terms;
     for (int j = 0; j < terms; ++j) {
       const int n = 2 * j + 1;
       M(i, j) = std::sin(n * th) * (mu * n + std::sin(th));
     }
     r[i] = mu * std::sin(th);
   }
-  const Eigen::VectorXd a = M.colPivHouseholderQr().solve(r);
+  const Eigen::VectorXd a = M.partialPivLu().solve(r);
   return std::numbers::pi * aspect_ratio * a[0];
 }
 }  // namespace

@@ -130,8 +130,9 @@ STORESEP_DECL Eigen::MatrixXd influence_matrix(const horseshoe_system& h,
   const Eigen::Index n = h.unknowns;
   Eigen::MatrixXd A(n, n);  // written once, in place: no zero fill, no transposed copy
   // A tile of control points at a time: their rows of normal wash over all elements (columns
-  // of `rows`, contiguous per control point), then written into A's columns (contiguous runs).
-  constexpr Eigen::Index tile = 8;
+  // of `rows`, contiguous per control point), then written into A's columns in runs of `tile`
+  // (256 bytes: whole cache lines; `rows` stays in the L2 cache up to 4,000 elements).
+  constexpr Eigen::Index tile = 32;
   Eigen::MatrixXd rows(h.elements.padded(), tile);
   for (Eigen::Index i0 = 0; i0 < n; i0 += tile) {
     const Eigen::Index m = std::min(tile, n - i0);
@@ -140,7 +141,8 @@ STORESEP_DECL Eigen::MatrixXd influence_matrix(const horseshoe_system& h,
       detail::normal_wash_row(h.elements, frame.to_stretched(p.control_point),
                               frame.normal_weight(p.normal), rows.col(t).data());
     }
-    A.middleRows(i0, m) = rows.topLeftCorner(n, m).transpose();
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index t = 0; t < m; ++t) A(i0 + t, j) = rows(j, t);
     for (Eigen::Index k = n; k < n + h.images; ++k) {
       const Eigen::Index j = h.owner[static_cast<std::size_t>(k)];
       const double sign = h.sign[static_cast<std::size_t>(k)];
