@@ -46,6 +46,7 @@
 #include "storesep/aero/aircraft/detail/singularity_kernels.hpp"
 #include "storesep/aero/aircraft/lattice_mesh.hpp"
 #include "storesep/core/config.hpp"
+#include "storesep/core/parallel_for.hpp"
 #include "storesep/geometry/lifting_surface.hpp"
 #include "storesep/geometry/placed_body.hpp"
 
@@ -101,7 +102,8 @@ STORESEP_DECL horseshoe_system build_horseshoes(const std::vector<lattice_panel>
 
 /// A_ij = w_i · Σ_{k: owner k = j} sign_k q_k(P_i), the normal velocity at control point i per
 /// unit Γ_j (physical, i.e. with the Göthert weights). Written once into the returned matrix,
-/// which `aircraft_model` then factorises in place.
+/// which `aircraft_model` then factorises in place; filled on all cores in tiles of 32 rows,
+/// bit-identical for any thread count (core/parallel_for.hpp).
 STORESEP_DECL Eigen::MatrixXd influence_matrix(const horseshoe_system& h,
                                                const std::vector<lattice_panel>& panels,
                                                const gothert_frame& frame);

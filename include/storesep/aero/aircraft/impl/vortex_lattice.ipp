@@ -132,23 +132,29 @@ STORESEP_DECL Eigen::MatrixXd influence_matrix(const horseshoe_system& h,
   // A tile of control points at a time: their rows of normal wash over all elements (columns
   // of `rows`, contiguous per control point), then written into A's columns in runs of `tile`
   // (256 bytes: whole cache lines; `rows` stays in the L2 cache up to 4,000 elements).
+  // The tiles are independent (each writes its own rows of A) and shared among all cores
+  // (core/parallel_for.hpp: every entry is computed by the same arithmetic whatever the thread
+  // count, so A is bit-identical for any count); each thread first-touches the pages it writes.
   constexpr Eigen::Index tile = 32;
-  Eigen::MatrixXd rows(h.elements.padded(), tile);
-  for (Eigen::Index i0 = 0; i0 < n; i0 += tile) {
-    const Eigen::Index m = std::min(tile, n - i0);
-    for (Eigen::Index t = 0; t < m; ++t) {
-      const lattice_panel& p = panels[static_cast<std::size_t>(i0 + t)];
-      detail::normal_wash_row(h.elements, frame.to_stretched(p.control_point),
-                              frame.normal_weight(p.normal), rows.col(t).data());
+  const Eigen::Index tiles = (n + tile - 1) / tile;
+  parallel_for(tiles, 0, [&](std::ptrdiff_t first, std::ptrdiff_t last) {
+    Eigen::MatrixXd rows(h.elements.padded(), tile);
+    for (Eigen::Index i0 = first * tile; i0 < std::min<Eigen::Index>(last * tile, n); i0 += tile) {
+      const Eigen::Index m = std::min(tile, n - i0);
+      for (Eigen::Index t = 0; t < m; ++t) {
+        const lattice_panel& p = panels[static_cast<std::size_t>(i0 + t)];
+        detail::normal_wash_row(h.elements, frame.to_stretched(p.control_point),
+                                frame.normal_weight(p.normal), rows.col(t).data());
+      }
+      for (Eigen::Index j = 0; j < n; ++j)
+        for (Eigen::Index t = 0; t < m; ++t) A(i0 + t, j) = rows(j, t);
+      for (Eigen::Index k = n; k < n + h.images; ++k) {
+        const Eigen::Index j = h.owner[static_cast<std::size_t>(k)];
+        const double sign = h.sign[static_cast<std::size_t>(k)];
+        for (Eigen::Index t = 0; t < m; ++t) A(i0 + t, j) += sign * rows(k, t);
+      }
     }
-    for (Eigen::Index j = 0; j < n; ++j)
-      for (Eigen::Index t = 0; t < m; ++t) A(i0 + t, j) = rows(j, t);
-    for (Eigen::Index k = n; k < n + h.images; ++k) {
-      const Eigen::Index j = h.owner[static_cast<std::size_t>(k)];
-      const double sign = h.sign[static_cast<std::size_t>(k)];
-      for (Eigen::Index t = 0; t < m; ++t) A(i0 + t, j) += sign * rows(k, t);
-    }
-  }
+  }, 2);
   return A;
 }
 
