@@ -49,7 +49,12 @@ std::vector<aero_spec> non_default_specs() {
   slender_body_spec in_freestream;
   in_freestream.axial_force_coefficient = 0.2;
   in_freestream.flowfield.model = flowfield_kind::uniform;
-  return {no_aero_spec{}, constant, stability, history, grid, on_grid, in_freestream};
+  panel_aero_spec panel;  // issue 10's panel method (tests/aero_panel/case_file_panel_test.cpp has the rest)
+  panel.axial_force_coefficient = 0.25;
+  panel.solver.paneling.body = {30, 16};
+  panel.solver.far_field_factor = 6.0;
+  panel.cp = panel_cp_rule::linear;
+  return {no_aero_spec{}, constant, stability, history, grid, on_grid, in_freestream, panel};
 }
 
 json written(const aero_spec& s) {

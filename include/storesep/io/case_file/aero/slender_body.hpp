@@ -2,7 +2,9 @@
 /// @file
 /// Aero model "slender_body" of a case file: report 002's slender-body store loads
 /// (aero/slender_body_aero.hpp) on the store's geometry (`store.geometry`), in the freestream
-/// or the parent aircraft's flowfield (`aircraft`, `carriage.cg_A`). `"CA"` is the one
+/// or the parent aircraft's flowfield (`aircraft`, `carriage.cg_A`): the vortex lattice, its grid,
+/// or the aircraft's 3-D panel solution (`"model": "panel"`, or a grid with `"source": "panel"`,
+/// `"panel"` holding the solver's settings, aero/panel.hpp). `"CA"` is the one
 /// aerodynamic input; `"options"` and `"flowfield"` are nested objects with their own listings.
 /// Built by build_slender_body.hpp.
 
@@ -12,12 +14,17 @@
 #include <string>
 #include <string_view>
 
+#include "storesep/io/case_file/aero/panel.hpp"
 #include "storesep/io/case_file/aero/shared.hpp"
 
 namespace storesep::io::case_file {
 
 /// Where the slender-body model takes the aircraft's perturbation velocity from.
-enum class flowfield_kind { uniform, vortex_lattice, grid };
+enum class flowfield_kind { uniform, vortex_lattice, grid, panel };
+
+/// The flowfield a grid tabulates (`"source"`): report 002's vortex lattice, or the aircraft's
+/// 3-D panel solution (aero/panel/panel_flowfield.hpp).
+enum class flowfield_source { vortex_lattice, panel };
 
 struct flowfield_spec {
   flowfield_kind model = flowfield_kind::grid;
@@ -28,7 +35,17 @@ struct flowfield_spec {
   // path_tolerance × V∞, within max_nodes nodes (flowfield_grid.hpp, store_path_samples.hpp)
   double path_tolerance = 0.01;
   double max_nodes = 1.5e6;
+  // "panel", and a grid with "source": "panel": the panel solver's settings (absent: defaults)
+  flowfield_source source = flowfield_source::vortex_lattice;
+  std::optional<panel_solver_spec> panel;
   bool operator==(const flowfield_spec&) const = default;
+
+  /// The panel solver's settings of a panel flowfield (its defaults when not given).
+  panel_solver_spec panel_settings() const { return panel.value_or(panel_solver_spec{}); }
+  /// The flowfield is the aircraft's panel solution (directly or through the grid).
+  bool uses_panels() const {
+    return model == flowfield_kind::panel || (model == flowfield_kind::grid && source == flowfield_source::panel);
+  }
 
   template <class Archive>
   void serialize(Archive& a) {
@@ -36,7 +53,12 @@ struct flowfield_spec {
     a.choice("model", model,
              {{"uniform", flowfield_kind::uniform},
               {"vortex_lattice", flowfield_kind::vortex_lattice},
-              {"grid", flowfield_kind::grid}});
+              {"grid", flowfield_kind::grid},
+              {"panel", flowfield_kind::panel}});
+    if (model == flowfield_kind::panel) {
+      a.maybe_object("panel", panel, "an object of panel-solver settings {\"paneling\", \"far_field_factor\", ...}");
+      return;
+    }
     if (model != flowfield_kind::grid) return;  // the grid keys are for the grid alone
     a.optional("spacing", spacing, dimension::length, positive, "a grid node spacing > 0");
     a.optional("drop_distance", drop_distance, dimension::length, positive, "a drop distance > 0");
@@ -50,6 +72,11 @@ struct flowfield_spec {
     a.optional("max_nodes", max_nodes, dimension::dimensionless,
                [](double v) { return std::isfinite(v) && v >= 8 && v <= 2e7 && std::floor(v) == v; },
                "a whole node budget for the grid's refinement, 8 to 2e7");
+    // Written only when not the lattice, so that a lattice grid's written spec is as before.
+    if (Archive::reading || source != flowfield_source::vortex_lattice)
+      a.choice("source", source, {{"vortex_lattice", flowfield_source::vortex_lattice}, {"panel", flowfield_source::panel}});
+    if (source == flowfield_source::panel)
+      a.maybe_object("panel", panel, "an object of panel-solver settings {\"paneling\", \"far_field_factor\", ...}");
   }
 };
 

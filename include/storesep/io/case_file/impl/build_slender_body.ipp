@@ -4,6 +4,7 @@
 
 #include "storesep/io/case_file/build_slender_body.hpp"
 #include "storesep/io/case_file/build.hpp"
+#include "storesep/io/case_file/build_panel.hpp"
 
 namespace storesep::io::case_file {
 STORESEP_DECL geometry::body_of_revolution make_profile(const std::vector<profile_segment_spec>& p) {
@@ -178,6 +179,8 @@ STORESEP_DECL slender_body_build build_slender_body(const case_spec& c, const fl
     out.description = "slender body (report 002) in the freestream alone (flowfield \"uniform\")";
     return out;
   }
+  if (s.flowfield.uses_panels())
+    throw invalid_input("aero.flowfield.model", "a panel flowfield", "a flowfield this build provides (panel solver not merged yet)");
   const double mach = fc.mach();
   if (!(mach < 1.0))
     throw invalid_input("flight.mach", storesep::detail::to_text(mach), "a subsonic freestream (M < 1)",

@@ -915,7 +915,10 @@ STORESEP_DECL void slender_body_model::check(const settings_type& sb, const case
                         "set aero.options.rotation_terms to false to use handbook derivatives instead");
   if (sb.flowfield.model != flowfield_kind::uniform) {
     const std::string why = std::string("aero.flowfield.model \"") +
-                            (sb.flowfield.model == flowfield_kind::grid ? "grid" : "vortex_lattice") + "\" needs it";
+                            (sb.flowfield.model == flowfield_kind::grid    ? "grid"
+                             : sb.flowfield.model == flowfield_kind::panel ? "panel"
+                                                                           : "vortex_lattice") +
+                            "\" needs it";
     if (!c.aircraft)
       throw invalid_input("aircraft", "nothing (missing)", "the aircraft configuration {\"surfaces\", ...} (" + why + ")",
                           "or use aero.flowfield.model \"uniform\" for the freestream alone");

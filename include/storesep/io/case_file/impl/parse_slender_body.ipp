@@ -17,6 +17,7 @@
 #include <cctype>
 #include <cmath>
 #include <numbers>
+#include <ostream>
 #include <string>
 
 #include "storesep/io/case_file/detail/json.hpp"
@@ -290,19 +291,44 @@ STORESEP_DECL void gauss_points_codec::read(object_reader& r, std::string_view k
   v = detail::whole_number(r, key, 1, 16, "quadrature nodes per profile segment", v);
 }
 
+STORESEP_DECL void read_bounded_count(object_reader& r, std::string_view key, int lo, int hi, int& v) {
+  v = detail::whole_number(r, key, lo, hi, "a count", v);
+}
+
+STORESEP_DECL void panel_model::check(const settings_type&, const case_spec& c) {
+  const char* why = "(aero model \"panel\" panels the store and the aircraft and solves them together)";
+  if (!c.store.geometry)
+    throw invalid_input("store.geometry", "nothing (missing)",
+                        std::string("the store's body and fins {\"body\", \"fins\"} ") + why);
+  if (!c.aircraft)
+    throw invalid_input("aircraft", "nothing (missing)", std::string("the aircraft configuration {\"surfaces\", ...} ") + why,
+                        "or use aero model \"slender_body\" with flowfield \"uniform\" for the freestream alone");
+  if (!c.carriage.cg_A)
+    throw invalid_input("carriage.cg_A", "nothing (missing)",
+                        std::string("the store CG at carriage [x, y, z] in aircraft axes ") + why);
+}
+
+STORESEP_DECL void panel_model::describe(std::ostream& out, const settings_type& s) {
+  out << ", CA " << s.axial_force_coefficient << " (the one axial-force input), "
+      << (s.cp == panel_cp_rule::isentropic ? "isentropic" : "linear") << " Cp";
+}
+
 STORESEP_DECL void flowfield_codec::read(object_reader& r, std::string_view key, flowfield_spec& v) {
   if (!r.has(key)) {
     r.optional(key);
     return;
   }
-  object_reader f = r.child(key, "an object {\"model\": \"uniform\" | \"vortex_lattice\" | \"grid\", ...}");
+  object_reader f = r.child(key, "an object {\"model\": \"uniform\" | \"vortex_lattice\" | \"grid\" | \"panel\", ...}");
   // The model first, for the message that says what each one means; the listing reads it again.
   v.model = f.choice<flowfield_kind>("model", {{"uniform", flowfield_kind::uniform},
                                                {"vortex_lattice", flowfield_kind::vortex_lattice},
-                                               {"grid", flowfield_kind::grid}},
+                                               {"grid", flowfield_kind::grid},
+                                               {"panel", flowfield_kind::panel}},
                                      v.model,
                                      "uniform: freestream only; vortex_lattice: the aircraft's flowfield evaluated "
-                                     "directly; grid: the same precomputed around the store's path");
+                                     "directly; grid: the same precomputed around the store's path (\"source\": "
+                                     "\"panel\" for the panel solution's); panel: the aircraft's 3-D panel solution "
+                                     "evaluated directly");
   detail::read_settings(f, v, "for this flowfield model");
 }
 

@@ -131,6 +131,7 @@ STORESEP_DECL const char* flowfield_name(flowfield_kind k) {
     case flowfield_kind::uniform: return "uniform";
     case flowfield_kind::vortex_lattice: return "vortex_lattice";
     case flowfield_kind::grid: return "grid";
+    case flowfield_kind::panel: return "panel";
   }
   return "grid";
 }
