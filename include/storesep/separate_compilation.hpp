@@ -27,6 +27,9 @@
 #include "storesep/aero/impl/store_path_samples.ipp"
 // aero/panel (src/aero_panel_*.cpp)
 #include "storesep/aero/panel/impl/influence.ipp"
+#include "storesep/aero/panel/impl/assembly.ipp"
+#include "storesep/aero/panel/impl/panel_method.ipp"
+#include "storesep/aero/panel/impl/pressure_loads.ipp"
 #include "storesep/geometry/impl/airfoil_section.ipp"
 #include "storesep/geometry/impl/body_of_revolution.ipp"
 #include "storesep/geometry/impl/carriage_clearance.ipp"
