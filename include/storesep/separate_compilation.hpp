@@ -30,6 +30,7 @@
 #include "storesep/aero/panel/impl/assembly.ipp"
 #include "storesep/aero/panel/impl/panel_method.ipp"
 #include "storesep/aero/panel/impl/pressure_loads.ipp"
+#include "storesep/aero/panel/impl/moving_store.ipp"
 #include "storesep/geometry/impl/airfoil_section.ipp"
 #include "storesep/geometry/impl/body_of_revolution.ipp"
 #include "storesep/geometry/impl/carriage_clearance.ipp"

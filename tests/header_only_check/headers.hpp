@@ -38,6 +38,11 @@
 #include "storesep/aero/panel/mesh_checks.hpp"
 #include "storesep/aero/panel/paneling.hpp"
 #include "storesep/io/output/vtk_surface.hpp"
+// aero/panel: the products (moving store, flowfield, store loads) and their case files
+#include "storesep/aero/panel/moving_store.hpp"
+#include "storesep/aero/panel/panel_aero.hpp"
+#include "storesep/aero/panel/panel_flowfield.hpp"
+#include "storesep/io/case_file/build_panel.hpp"
 // io (compiled-io); not io/case_file/registry.hpp: in the header-only form it instantiates all
 // 47 integrator x controller simulators in each translation unit.
 #include "storesep/io/case_file/build.hpp"

@@ -37,7 +37,7 @@ struct flowfield_spec {
   double max_nodes = 1.5e6;
   // "panel", and a grid with "source": "panel": the panel solver's settings (absent: defaults)
   flowfield_source source = flowfield_source::vortex_lattice;
-  std::optional<panel_solver_spec> panel;
+  std::optional<panel_solver_spec> panel{};
   bool operator==(const flowfield_spec&) const = default;
 
   /// The panel solver's settings of a panel flowfield (its defaults when not given).

@@ -4,6 +4,7 @@
 
 #include "storesep/io/case_file/build_slender_body.hpp"
 #include "storesep/io/case_file/build.hpp"
+#include "storesep/aero/panel/panel_flowfield.hpp"
 #include "storesep/io/case_file/build_panel.hpp"
 
 namespace storesep::io::case_file {
@@ -154,6 +155,77 @@ STORESEP_DECL std::optional<std::string> critical_mach_warning(double mach, cons
   return aero::aircraft::compressibility_warning(e, mach);  // the library's text, also in run_result::warnings
 }
 
+namespace detail {
+/// The slender body in a grid tabulating `field` (the lattice's or the panel solution's), refined
+/// along the store's path (see build_slender_body.hpp).
+template <class Field>
+void slender_body_on_grid(slender_body_build& out, Field field, geometry::store_geometry g, const slender_body_spec& s,
+                          const case_spec& c, const aero::carriage_placement& carriage,
+                          const aero::slender_body_options& o, double V, const std::string& what,
+                          const std::string& direct_model, const std::string& model_text) {
+  const double length = g.body.length();
+  const flowfield_spec& f = s.flowfield;
+  const aero::aircraft::grid_box box =
+      aero::aircraft::store_path_box(carriage.cg_A, length, f.drop_distance, f.lateral_half_width, f.aft_drift, f.margin);
+  using grid_t = aero::aircraft::flowfield_grid<Field>;
+  // The node budget is checked on the uniform starting grid BEFORE it is sampled (each node is
+  // a direct flowfield evaluation: a 1 cm spacing would run for tens of minutes).
+  Eigen::Array3i uniform;
+  try {
+    uniform = grid_t::uniform_nodes(box, f.spacing);
+  } catch (const invalid_input& e) {
+    throw invalid_input("aero.flowfield.spacing", storesep::detail::to_text(f.spacing), e.expected(),
+                        "raise the spacing (0.1 m is typical) or reduce drop_distance, lateral_half_width, aft_drift, margin");
+  }
+  const double start_count = uniform.cast<double>().prod();
+  if (start_count > f.max_nodes)
+    throw invalid_input("aero.flowfield.spacing", storesep::detail::to_text(f.spacing),
+                        "a spacing whose uniform starting grid (" + storesep::detail::to_text(start_count) +
+                            " nodes) fits aero.flowfield.max_nodes = " + storesep::detail::to_text(f.max_nodes),
+                        "raise the spacing or max_nodes");
+  grid_t grid(std::move(field), box, f.spacing);
+  const std::size_t start_nodes = grid.node_count();
+  // The store's load points over the path (store_path_samples.hpp), from the same geometry.
+  const aero::slender_body_aero<double, aero::uniform_flowfield> probe(g, s.axial_force_coefficient, carriage,
+                                                                       aero::uniform_flowfield(V), o);
+  aero::store_path_extent extent{f.drop_distance, f.lateral_half_width, f.aft_drift};
+  const auto budget = static_cast<std::size_t>(f.max_nodes);
+  if (budget < start_nodes)
+    throw invalid_input("aero.flowfield.max_nodes", storesep::detail::to_text(f.max_nodes),
+                        "at least the uniform starting grid's " + std::to_string(start_nodes) + " nodes",
+                        "raise max_nodes or the spacing");
+  const aero::path_refinement pr = aero::refine_along_path(grid, probe, c.store.cg_from_nose, carriage, extent,
+                                                           path_poses, f.path_tolerance * V, budget);
+  const aero::aircraft::grid_refinement& r = pr.last;
+  const aero::aircraft::grid_error& held_out = pr.held_out;
+  const Eigen::Array3i n = grid.nodes();
+  auto pct = [&](double e) { return detail::fixed_text(100.0 * e / V, 2); };
+  const double worst = std::max(r.error.max, held_out.max);
+  if (!pr.tolerance_met)
+    out.warnings.push_back(
+        "the flowfield grid's error at the store's load points along the path is " + pct(worst) +
+        " % of V, above aero.flowfield.path_tolerance " + detail::fixed_text(100.0 * f.path_tolerance, 2) + " % (" +
+        (r.budget_reached    ? "node budget aero.flowfield.max_nodes " + std::to_string(budget) + " reached"
+         : r.tolerance_met ? "at poses between the refinement's samples, after " + std::to_string(pr.rounds) + " rounds"
+                           : "refinement stopped at the minimum spacing") +
+        "): raise max_nodes, or use flowfield \"" + direct_model + "\" (direct evaluation)");
+  out.aero = aero::slender_body_aero<double, grid_t>(std::move(g), s.axial_force_coefficient, carriage,
+                                                     std::make_shared<const grid_t>(std::move(grid)), o);
+  out.description = "slender body (report 002) in " + what + " through a precomputed grid (" +
+                    std::to_string(n.x()) + " x " + std::to_string(n.y()) + " x " + std::to_string(n.z()) + " = " +
+                    std::to_string(n.prod()) + " nodes, refined from " + std::to_string(start_nodes) +
+                    " at spacing " + detail::fixed_text(f.spacing, 3) + " m in " + std::to_string(r.passes) +
+                    " passes, " + std::to_string(pr.rounds) + " rounds; measured error at the store's " +
+                    std::to_string(r.error.points) + " load points over " + std::to_string(pr.steering_poses) +
+                    " path poses: max " + pct(r.error.max) + " %, RMS " + pct(r.error.rms) +
+                    " % of V (the uniform grid: max " + pct(pr.initial.max) + " %, RMS " + pct(pr.initial.rms) +
+                    " %), at " + std::to_string(held_out.points) + " points of " + std::to_string(path_poses) +
+                    " other poses max " + pct(held_out.max) +
+                    " %, RMS " + pct(held_out.rms) + " %; tolerance " + detail::fixed_text(100.0 * f.path_tolerance, 2) +
+                    " % (refined to 80 % of it)" + (r.budget_reached ? ", node budget reached" : "") + "; " + model_text + ")";
+}
+}  // namespace detail
+
 STORESEP_DECL slender_body_build build_slender_body(const case_spec& c, const flight_condition<double>& fc) {
   const slender_body_spec& s = std::get<slender_body_spec>(c.aero);
   const slender_body_options_spec& so = s.options;
@@ -179,12 +251,32 @@ STORESEP_DECL slender_body_build build_slender_body(const case_spec& c, const fl
     out.description = "slender body (report 002) in the freestream alone (flowfield \"uniform\")";
     return out;
   }
-  if (s.flowfield.uses_panels())
-    throw invalid_input("aero.flowfield.model", "a panel flowfield", "a flowfield this build provides (panel solver not merged yet)");
   const double mach = fc.mach();
   if (!(mach < 1.0))
     throw invalid_input("flight.mach", storesep::detail::to_text(mach), "a subsonic freestream (M < 1)",
                         "the aircraft flowfield (report 002) is a subsonic method");
+  if (s.flowfield.uses_panels()) {
+    // The aircraft's 3-D panel solution (aero/panel/panel_flowfield.hpp), directly or through the grid.
+    const panel_solver_spec ps = s.flowfield.panel_settings();
+    const std::shared_ptr<const aero::panel::panel_method> method = aero::panel::aircraft_panel_method(
+        make_aircraft(*c.aircraft), mach, make_paneling_options(ps), make_panel_method_options(ps));
+    aero::panel::panel_flowfield field(method, V, alpha, beta);
+    for (std::string& w : aero::panel::flowfield_validity_warnings(field, mach)) out.warnings.push_back(std::move(w));
+    const std::string panels = std::to_string(method->mesh().panel_count()) + " aircraft panels, factorised at M " +
+                               detail::fixed_text(mach, 3) + ", aircraft alpha " +
+                               detail::fixed_text(alpha * 180.0 / std::numbers::pi, 2) + " deg";
+    if (s.flowfield.model == flowfield_kind::panel) {
+      out.aero = aero::slender_body_aero<double, aero::panel::panel_flowfield>(std::move(g), s.axial_force_coefficient,
+                                                                                carriage, std::move(field), o);
+      out.description = "slender body (report 002) in the aircraft's 3-D panel flowfield, evaluated directly (" + panels + ")";
+    } else {
+      detail::slender_body_on_grid(out, std::move(field), std::move(g), s, c, carriage, o, V,
+                                   "the aircraft's 3-D panel flowfield", "panel", panels);
+    }
+    out.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.description += "; set up in " + detail::fixed_text(out.setup_seconds, 3) + " s";
+    return out;
+  }
   const aero::aircraft::aircraft_configuration config = make_aircraft(*c.aircraft);
   const aero::aircraft::aircraft_model model(config, mach, make_aircraft_options(c.aircraft->options));
   aero::aircraft::aircraft_flowfield field = model.flowfield(V, alpha, beta);
@@ -194,71 +286,13 @@ STORESEP_DECL slender_body_build build_slender_body(const case_spec& c, const fl
   const std::string lattice = std::to_string(model.unknowns()) + " lattice unknowns, factorised at M " +
                               detail::fixed_text(mach, 3) + ", aircraft alpha " +
                               detail::fixed_text(alpha * 180.0 / std::numbers::pi, 2) + " deg";
-  const double length = g.body.length();
   if (s.flowfield.model == flowfield_kind::vortex_lattice) {
     out.aero = aero::slender_body_aero<double, aero::aircraft::aircraft_flowfield>(
         std::move(g), s.axial_force_coefficient, carriage, std::move(field), o);
     out.description = "slender body (report 002) in the vortex-lattice flowfield, evaluated directly (" + lattice + ")";
   } else {
-    const flowfield_spec& f = s.flowfield;
-    const aero::aircraft::grid_box box =
-        aero::aircraft::store_path_box(carriage.cg_A, length, f.drop_distance, f.lateral_half_width, f.aft_drift, f.margin);
-    using grid_t = aero::aircraft::flowfield_grid<aero::aircraft::aircraft_flowfield>;
-    // The node budget is checked on the uniform starting grid BEFORE it is sampled (each node is
-    // a direct flowfield evaluation: a 1 cm spacing would run for tens of minutes).
-    Eigen::Array3i uniform;
-    try {
-      uniform = grid_t::uniform_nodes(box, f.spacing);
-    } catch (const invalid_input& e) {
-      throw invalid_input("aero.flowfield.spacing", storesep::detail::to_text(f.spacing), e.expected(),
-                          "raise the spacing (0.1 m is typical) or reduce drop_distance, lateral_half_width, aft_drift, margin");
-    }
-    const double start_count = uniform.cast<double>().prod();
-    if (start_count > f.max_nodes)
-      throw invalid_input("aero.flowfield.spacing", storesep::detail::to_text(f.spacing),
-                          "a spacing whose uniform starting grid (" + storesep::detail::to_text(start_count) +
-                              " nodes) fits aero.flowfield.max_nodes = " + storesep::detail::to_text(f.max_nodes),
-                          "raise the spacing or max_nodes");
-    grid_t grid(std::move(field), box, f.spacing);
-    const std::size_t start_nodes = grid.node_count();
-    // The store's load points over the path (store_path_samples.hpp), from the same geometry.
-    const aero::slender_body_aero<double, aero::uniform_flowfield> probe(g, s.axial_force_coefficient, carriage,
-                                                                         aero::uniform_flowfield(V), o);
-    aero::store_path_extent extent{f.drop_distance, f.lateral_half_width, f.aft_drift};
-    const auto budget = static_cast<std::size_t>(f.max_nodes);
-    if (budget < start_nodes)
-      throw invalid_input("aero.flowfield.max_nodes", storesep::detail::to_text(f.max_nodes),
-                          "at least the uniform starting grid's " + std::to_string(start_nodes) + " nodes",
-                          "raise max_nodes or the spacing");
-    const aero::path_refinement pr = aero::refine_along_path(grid, probe, c.store.cg_from_nose, carriage, extent,
-                                                             path_poses, f.path_tolerance * V, budget);
-    const aero::aircraft::grid_refinement& r = pr.last;
-    const aero::aircraft::grid_error& held_out = pr.held_out;
-    const Eigen::Array3i n = grid.nodes();
-    auto pct = [&](double e) { return detail::fixed_text(100.0 * e / V, 2); };
-    const double worst = std::max(r.error.max, held_out.max);
-    if (!pr.tolerance_met)
-      out.warnings.push_back(
-          "the flowfield grid's error at the store's load points along the path is " + pct(worst) +
-          " % of V, above aero.flowfield.path_tolerance " + detail::fixed_text(100.0 * f.path_tolerance, 2) + " % (" +
-          (r.budget_reached    ? "node budget aero.flowfield.max_nodes " + std::to_string(budget) + " reached"
-           : r.tolerance_met ? "at poses between the refinement's samples, after " + std::to_string(pr.rounds) + " rounds"
-                             : "refinement stopped at the minimum spacing") +
-          "): raise max_nodes, or use flowfield \"vortex_lattice\" (direct evaluation)");
-    out.aero = aero::slender_body_aero<double, grid_t>(std::move(g), s.axial_force_coefficient, carriage,
-                                                       std::make_shared<const grid_t>(std::move(grid)), o);
-    out.description = "slender body (report 002) in the vortex-lattice flowfield through a precomputed grid (" +
-                      std::to_string(n.x()) + " x " + std::to_string(n.y()) + " x " + std::to_string(n.z()) + " = " +
-                      std::to_string(n.prod()) + " nodes, refined from " + std::to_string(start_nodes) +
-                      " at spacing " + detail::fixed_text(f.spacing, 3) + " m in " + std::to_string(r.passes) +
-                      " passes, " + std::to_string(pr.rounds) + " rounds; measured error at the store's " +
-                      std::to_string(r.error.points) + " load points over " + std::to_string(pr.steering_poses) +
-                      " path poses: max " + pct(r.error.max) + " %, RMS " + pct(r.error.rms) +
-                      " % of V (the uniform grid: max " + pct(pr.initial.max) + " %, RMS " + pct(pr.initial.rms) +
-                      " %), at " + std::to_string(held_out.points) + " points of " + std::to_string(path_poses) +
-                      " other poses max " + pct(held_out.max) +
-                      " %, RMS " + pct(held_out.rms) + " %; tolerance " + detail::fixed_text(100.0 * f.path_tolerance, 2) +
-                      " % (refined to 80 % of it)" + (r.budget_reached ? ", node budget reached" : "") + "; " + lattice + ")";
+    detail::slender_body_on_grid(out, std::move(field), std::move(g), s, c, carriage, o, V,
+                                 "the vortex-lattice flowfield", "vortex_lattice", lattice);
   }
   out.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.description += "; set up in " + detail::fixed_text(out.setup_seconds, 3) + " s";

@@ -1,0 +1,117 @@
+#pragma once
+/// @file
+/// The panel method of an aircraft and a store that moves relative to it (design brief
+/// `full_potential.md` §5, stage 1's moving store; report 000 eq. 8 for the store's tangency
+/// condition): the unknowns are the aircraft's doublets, then the store's, and the Morino
+/// system of the merged configuration (panel_method.hpp) is split in blocks
+///
+///     [ L_aa  L_as ] [μ_a]   [b_a]        L_xy = C_xy − S_xy D_y G_y  (M > 0: the Göthert
+///     [ L_sa  L_ss ] [μ_s] = [b_s]                source–doublet coupling of panel_method.hpp)
+///
+/// with exactly the merged solver's entries (detail/assembly.hpp's fill, block by block; wakes
+/// folded into their own set's columns; one wake length for both sets, `wake_length()`).
+///
+/// Once, in the constructor:
+///  - L_aa, S_aa (aircraft on aircraft) and the LU of L_aa;
+///  - L_ss, S_ss (store on store) at the reference attitude (the carriage's) and their LU.
+/// Per pose (`solve`):
+///  - the store mesh placed in A, its influence set and gradient stencils: O(n_s);
+///  - the cross blocks L_as, S_as, L_sa, S_sa: 2 n_a n_s kernel evaluations (the dominant cost);
+///  - L_ss, S_ss again only where they depend on the pose: they are invariant under a
+///    translation of the store, and under a rotation only when M = 0 and the store sheds no
+///    wake. A rotation changes them when M > 0 (Göthert's stretch is along x_A, not x_B: the
+///    stretched store changes shape) or when the store has trailing edges (the wakes trail
+///    along −x_A, fixed in A): then n_s² evaluations more, but no new factorisation;
+///  - GMRES (restarted, right-preconditioned by the block-diagonal of the two LUs, modified
+///    Gram–Schmidt with Givens rotations; Saad, "Iterative Methods for Sparse Linear Systems",
+///    2nd ed., Alg. 6.9 and §9.3.2) on the whole system, to `iteration.tolerance` in the
+///    relative residual: per iteration one product with the (n_a + n_s)² matrix and two
+///    triangular solve pairs. With the exact diagonal blocks (translation, or M = 0 without
+///    store wakes) the iteration count is set by the aircraft–store coupling alone;
+///  - the strengths, surface velocities and pressures as panel_method::solve gives them
+///    (the same formulas, the same order of summation).
+/// Not supported: the pressure-Kutta iteration (`pressure_kutta` must be false).
+///
+/// Immutable after construction: `solve` is const and thread-safe (the blocks of a pose are
+/// built in the call).
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "storesep/aero/panel/detail/assembly.hpp"
+#include "storesep/aero/panel/panel_method.hpp"
+#include "storesep/aero/panel/surface_mesh.hpp"
+#include "storesep/core/config.hpp"
+
+namespace storesep::aero::panel {
+
+/// Where the store is: its attitude and CG in A (the store mesh's axes B have their origin at the CG).
+struct store_pose {
+  Eigen::Matrix3d R_AB = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d cg_A = Eigen::Vector3d::Zero();
+};
+
+/// The iteration of `aircraft_store_system::solve`.
+struct moving_store_options {
+  double tolerance = 1e-12;  ///< relative residual |b − Lμ| / |b| at which GMRES stops
+  int max_iterations = 200;  ///< in all, over restarts
+  int restart = 40;          ///< Krylov vectors kept per cycle
+  /// Throws `invalid_input` naming `path`.<field>.
+  STORESEP_DECL void validate(const std::string& path) const;
+};
+
+/// How a solve went (for reports and tests).
+struct moving_store_report {
+  int iterations = 0;
+  double residual = 0.0;  ///< relative residual reached
+  bool store_block_rebuilt = false;
+};
+
+class aircraft_store_system {
+ public:
+  /// @param aircraft_A the aircraft's mesh (A axes); no component on_store
+  /// @param store_B the store's mesh (store body axes, origin at the CG); every component on_store
+  /// @param mach 0 <= M < 1
+  /// @param reference the pose whose store attitude the store block is factorised at (carriage)
+  /// @throws invalid_input before any work: meshes, Mach number, options ("aero.…").
+  STORESEP_DECL aircraft_store_system(surface_mesh aircraft_A, surface_mesh store_B, double mach,
+                                      panel_method_options options = {}, moving_store_options iteration = {},
+                                      store_pose reference = {});
+
+  /// The combined solution at `pose` for `onset` (its store_cg_A should be pose.cg_A): panels
+  /// and wakes of the aircraft, then of the store (the order of `merged_mesh(pose)`).
+  STORESEP_DECL panel_solution solve(const store_pose& pose, const onset_flow& onset,
+                                     moving_store_report* report = nullptr) const;
+
+  /// The configuration at `pose`: the aircraft's mesh with the store's appended (A axes).
+  STORESEP_DECL surface_mesh merged_mesh(const store_pose& pose) const;
+
+  /// Perturbation velocity (physical, A axes) of a combined solution at `pose` at the points.
+  STORESEP_DECL void perturbation_velocities(const store_pose& pose, const panel_solution& s,
+                                             const Eigen::Matrix3Xd& points_A, Eigen::Matrix3Xd& out_A) const;
+
+  STORESEP_DECL const surface_mesh& aircraft_mesh() const;
+  STORESEP_DECL const surface_mesh& store_mesh() const;
+  STORESEP_DECL Eigen::Index aircraft_panels() const;
+  STORESEP_DECL Eigen::Index store_panels() const;
+  STORESEP_DECL double mach() const;
+  /// The options with the wake length both sets use [m] (the merged solver's equal).
+  STORESEP_DECL const panel_method_options& options() const;
+  STORESEP_DECL double wake_length() const;
+  /// Whether the store block depends on the store's attitude (M > 0 or store wakes).
+  STORESEP_DECL bool store_block_depends_on_attitude() const;
+
+  struct blocks;  // impl/moving_store.ipp
+
+ private:
+  std::shared_ptr<const blocks> sys_;
+};
+
+}  // namespace storesep::aero::panel
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/aero/panel/impl/moving_store.ipp"
+#endif

@@ -1,0 +1,125 @@
+// The moving-store solver (aero/panel/moving_store.hpp) against an independent solve: the merged
+// mesh of the same pose (aircraft + placed store) assembled and LU-factorised whole by
+// panel_method, at carriage and at a displaced, pitched and yawed pose, incompressible and at
+// M 0.6 (where Göthert's stretch makes the store block depend on the attitude), with the store
+// moving (velocity and rate in the onset). The blocks are the merged matrix's own entries, so the
+// only difference is GMRES's: its stopping tolerance 1e-12 in the relative residual, times the
+// condition number of the Dirichlet system (O(10²–10³) for these meshes), bounds the doublets'
+// difference by ~1e-9 of max |μ|: the test allows 1e-8.
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <iostream>
+
+#include "policy_fixtures.hpp"
+#include "storesep/aero/flowfield/aircraft_axes.hpp"
+#include "storesep/aero/panel/moving_store.hpp"
+#include "storesep/aero/panel/panel_method.hpp"
+#include "storesep/aero/panel/paneling.hpp"
+#include "storesep/core/error.hpp"
+
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
+namespace {
+using namespace storesep;
+using namespace storesep::aero::panel;
+
+double relative_difference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return (a - b).lpNorm<Eigen::Infinity>() / std::max(b.lpNorm<Eigen::Infinity>(), 1e-300);
+}
+
+struct pose_case {
+  const char* name;
+  store_pose pose;
+};
+}  // namespace
+
+TEST_CASE("The aircraft-store system equals the merged panel_method solve at carriage and at a displaced, pitched pose",
+          "[aero_panel][moving_store]") {
+  const paneling_options paneling = test::coarse_paneling();
+  const surface_mesh aircraft = mesh_aircraft(test::coarse_wlad(), paneling);
+  const surface_mesh store = mesh_store(aero::generic_store_geometry(), aero::generic_store_cg_station, paneling);
+  const Eigen::Vector3d cg0 = test::carriage_cg_A();
+  const Eigen::Matrix3d pitched =
+      (Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(-0.12, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  const pose_case poses[] = {
+      {"carriage", {Eigen::Matrix3d::Identity(), cg0}},
+      {"displaced 0.4 m down, 0.1 m aft, pitched -6.9 deg, yawed 2.9 deg", {pitched, cg0 + Eigen::Vector3d(-0.1, 0.02, 0.4)}},
+  };
+  for (const double mach : {0.0, 0.6}) {
+    panel_method_options o;
+    o.threads = 2;
+    const aircraft_store_system system(aircraft, store, mach, o, {}, poses[0].pose);
+    CHECK(system.store_block_depends_on_attitude());  // the fins shed wakes
+    panel_method_options merged = o;
+    merged.wake_length = system.wake_length();  // the same wakes as the blocks'
+    for (const pose_case& p : poses) {
+      onset_flow onset;
+      onset.freestream_A = aero::freestream_in_aircraft_axes(250.0, 0.04, 0.01);
+      onset.store_velocity_A = Eigen::Vector3d(0.5, 0.1, 3.0);  // dropping, drifting
+      onset.store_rate_A = Eigen::Vector3d(0.05, -0.4, 0.1);    // [rad/s]
+      onset.store_cg_A = p.pose.cg_A;
+      moving_store_report report;
+      const panel_solution blocks = system.solve(p.pose, onset, &report);
+      const panel_method whole(system.merged_mesh(p.pose), mach, merged);
+      const panel_solution direct = whole.solve(onset);
+      const double dmu = relative_difference(blocks.doublet, direct.doublet);
+      const double dsigma = relative_difference(blocks.source, direct.source);
+      const double dcp = (blocks.pressure_coefficient - direct.pressure_coefficient).lpNorm<Eigen::Infinity>();
+      std::cout << "moving store vs merged solve, M " << mach << ", " << p.name << ": " << report.iterations
+                << " GMRES iterations, residual " << report.residual << ", max |dmu|/max|mu| " << dmu
+                << ", sigma " << dsigma << ", max |dCp| " << dcp << "\n";
+      INFO("M " << mach << ", " << p.name);
+      REQUIRE(blocks.doublet.size() == direct.doublet.size());
+      CHECK(dmu < 1e-8);
+      CHECK(dsigma < 1e-8);
+      CHECK(relative_difference(blocks.wake_doublet, direct.wake_doublet) < 1e-8);
+      CHECK(dcp < 1e-7);  // Cp is O(1): the same relative accuracy
+      CHECK(report.residual <= 1e-12);
+      CHECK(report.iterations < 60);
+      CHECK(report.store_block_rebuilt == (p.pose.R_AB != poses[0].pose.R_AB));
+    }
+  }
+}
+
+TEST_CASE("The aircraft-store system is bit-identical for 1 and 2 threads and refuses bad input by name",
+          "[aero_panel][moving_store]") {
+  const paneling_options paneling = test::coarse_paneling();
+  const surface_mesh aircraft = mesh_aircraft(test::coarse_wlad(), paneling);
+  const surface_mesh store = mesh_store(aero::generic_store_geometry(), aero::generic_store_cg_station, paneling);
+  const store_pose pose{Eigen::AngleAxisd(-0.1, Eigen::Vector3d::UnitY()).toRotationMatrix(),
+                        test::carriage_cg_A() + Eigen::Vector3d(0, 0, 0.3)};
+  onset_flow onset;
+  onset.freestream_A = aero::freestream_in_aircraft_axes(200.0, 0.03, 0.0);
+  onset.store_cg_A = pose.cg_A;
+  panel_method_options one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const panel_solution a = aircraft_store_system(aircraft, store, 0.5, one).solve(pose, onset);
+  const panel_solution b = aircraft_store_system(aircraft, store, 0.5, two).solve(pose, onset);
+  CHECK(a.doublet == b.doublet);
+  CHECK(a.pressure_coefficient == b.pressure_coefficient);
+
+  auto field_of = [](auto&& f) {
+    try {
+      f();
+    } catch (const invalid_input& e) {
+      return e.field();
+    }
+    return std::string("nothing thrown");
+  };
+  CHECK(field_of([&] { (void)aircraft_store_system(aircraft, store, 1.2); }) == "flight.mach");
+  CHECK(field_of([&] { (void)aircraft_store_system(store, store, 0.3); }) == "aircraft mesh.components[0].on_store");
+  CHECK(field_of([&] { (void)aircraft_store_system(aircraft, aircraft, 0.3); }) == "store mesh.components[0].on_store");
+  panel_method_options kutta;
+  kutta.pressure_kutta = true;
+  CHECK(field_of([&] { (void)aircraft_store_system(aircraft, store, 0.3, kutta); }) == "aero.pressure_kutta");
+  moving_store_options it;
+  it.restart = 1;
+  CHECK(field_of([&] { (void)aircraft_store_system(aircraft, store, 0.3, {}, it); }) == "aero.iteration.restart");
+}
+
+}  // namespace STORESEP_UNITY_ID
