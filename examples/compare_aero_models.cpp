@@ -1,6 +1,7 @@
 // storesep_compare_aero: one release with several aero models (issue 4 §5's policy comparison).
 //
-// Usage: storesep_compare_aero [case.json] [--out DIR] [--no-direct] [--CA value]
+// Usage: storesep_compare_aero [case.json] [--out DIR] [--no-direct] [--CA value] [--no-panel]
+//                              [--panel-dt DT] [--panel-paneling coarse|default]
 //
 // Reads a case (default: examples/cases/generic_store_release.json) that has the store's
 // geometry, and runs it with the case's integrator, step controller, ejector and flight
@@ -10,7 +11,17 @@
 //   lattice_grid           slender body in the vortex-lattice flowfield through the precomputed grid
 //                          (the case's grid settings, or the defaults);
 //   lattice_direct         the same flowfield evaluated directly at every station (left out with
-//                          --no-direct).
+//                          --no-direct);
+//   panel                  the 3-D panel method (aero model "panel", aero/panel/panel_aero.hpp):
+//                          store and aircraft solved together at every pose, loads from the store's
+//                          surface pressure, the same CA (left out with --no-panel). Each RHS
+//                          evaluation is a combined solve, so this variant runs with a fixed step
+//                          of --panel-dt (default 1e-3 s: the flagship's RK4 converges to 1e-5 deg
+//                          in the final angles between 5e-4 and 1.25e-4 s, report 003's 1e-4 s
+//                          costs ten times more) and the coarse paneling (body 24 x 12, surfaces 6
+//                          chordwise, thin fins 3 x 2) unless --panel-paneling default.
+// Before the runs, every model's coefficients at the carriage state are printed side by side
+// (carriage_loads.csv).
 // The two lattice runs need the case's aircraft and carriage.cg_A. CA is the case's (aero model
 // slender_body) or --CA. Writes to DIR (default out/compare_aero_<case name>):
 //   aero_models.csv               one row per model: final x, y, z (reporting axes, output units),
@@ -19,10 +30,12 @@
 //   trajectory_<model>.csv        each model's trajectory (as storesep_run's trajectory.csv)
 //   aero_models_trajectories.csv  all of them in one file (first column: the model)
 //   aero_models.png               x, y, z, phi, theta, psi against t, one line per model
+//   carriage_loads.csv            CA ... Cn of every model at the carriage state
 // The set-up time is building the model (aircraft lattice, flowfield, grid); the wall time is
 // the run alone.
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -63,10 +76,12 @@ struct outcome {
   double setup_s = 0, wall_s = 0;
   std::vector<std::string> warnings;
   std::string description;
+  std::optional<aero_coefficients<double>> carriage;  ///< at the carriage state
 };
 
 int usage() {
-  std::cerr << "usage: storesep_compare_aero [case.json] [--out DIR] [--no-direct] [--CA value]\n";
+  std::cerr << "usage: storesep_compare_aero [case.json] [--out DIR] [--no-direct] [--CA value] [--no-panel] "
+               "[--panel-dt DT] [--panel-paneling coarse|default]\n";
   return 2;
 }
 
@@ -82,11 +97,19 @@ int main(int argc, char** argv) {
   fs::path case_path = fs::path(STORESEP_CASES_DIR) / "generic_store_release.json";
   std::optional<fs::path> out_dir;
   std::optional<double> CA;
-  bool direct = true, case_given = false;
+  bool direct = true, case_given = false, with_panel = true, panel_default_paneling = false;
+  double panel_dt = 1e-3;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
     else if (a == "--no-direct") direct = false;
+    else if (a == "--no-panel") with_panel = false;
+    else if (a == "--panel-dt" && i + 1 < argc) panel_dt = std::atof(argv[++i]);
+    else if (a == "--panel-paneling" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      if (v != "coarse" && v != "default") return usage();
+      panel_default_paneling = v == "default";
+    }
     else if (a == "--CA" && i + 1 < argc) CA = std::atof(argv[++i]);
     else if (a == "--help" || a == "-h") return usage(), 0;
     else if (!a.empty() && a[0] == '-') return usage();
@@ -133,6 +156,21 @@ int main(int argc, char** argv) {
   if (lattice) {
     with("lattice_grid", flowfield_kind::grid);
     if (direct) with("lattice_direct", flowfield_kind::vortex_lattice);
+    if (with_panel) {
+      if (!(panel_dt > 0.0) || !std::isfinite(panel_dt)) return usage();
+      case_spec s = base;
+      panel_aero_spec m;
+      m.axial_force_coefficient = sb.axial_force_coefficient;
+      if (!panel_default_paneling) {
+        m.solver.paneling.body = {24, 12};
+        m.solver.paneling.surface = {6, 0};
+        m.solver.paneling.fins = {false, 0.06, 3, 2};
+      }
+      s.aero = m;
+      if (s.step_controller && std::holds_alternative<stepping::fixed_step_settings>(*s.step_controller))
+        s.step_controller = controller_spec{stepping::fixed_step_settings{panel_dt}};
+      variants.push_back({"panel", std::move(s)});
+    }
   } else {
     std::cout << "  note: the case has no aircraft (or no carriage.cg_A): the lattice models are left out\n";
   }
@@ -158,6 +196,10 @@ int main(int argc, char** argv) {
       const auto t1 = std::chrono::steady_clock::now();
       o.setup_s = std::chrono::duration<double>(t1 - t0).count();
       o.warnings = s.warnings;
+      {
+        const store_airflow<double> air = compute_airflow(s.carriage, s.flight);
+        o.carriage = s.aero.coefficients(load_query<double>{0.0, s.carriage, air, s.flight, s.store});
+      }
       o.description = s.aero_description.empty() ? std::string("no aerodynamic loads") : s.aero_description;
       recorder<double> rec(base.output.every_n_steps, base.output.min_interval, 1 << 16);
       case_observers obs{&rec, nullptr};
@@ -175,6 +217,27 @@ int main(int argc, char** argv) {
   }
 
   fs::create_directories(dir);
+  {
+    std::ofstream loads(dir / "carriage_loads.csv");
+    loads << "# storesep_compare_aero: case " << base.name << "; coefficients at the carriage state (report 003 "
+             "conventions, about the CG, referred to q_inf S and q_inf S L)\nmodel,CA,CY,CN,Cl,Cm,Cn\n";
+    std::cout << "\ncarriage loads\n" << std::left << std::setw(16) << "model" << std::right;
+    for (const char* c : {"CA", "CY", "CN", "Cl", "Cm", "Cn"}) std::cout << std::setw(11) << c;
+    std::cout << "\n";
+    for (std::size_t k = 0; k < variants.size(); ++k) {
+      if (!results[k].carriage) continue;
+      const aero_coefficients<double>& c = *results[k].carriage;
+      const double v[6] = {c.CA, c.CY, c.CN, c.Cl, c.Cm, c.Cn};
+      loads << variants[k].name;
+      std::cout << std::left << std::setw(16) << variants[k].name << std::right << std::fixed << std::setprecision(5);
+      for (double x : v) {
+        loads << "," << std::setprecision(10) << x;
+        std::cout << std::setw(11) << std::setprecision(5) << x;
+      }
+      loads << "\n";
+      std::cout << std::defaultfloat << "\n";
+    }
+  }
   std::ofstream csv(dir / "aero_models.csv");
   std::ofstream all(dir / "aero_models_trajectories.csv");
   csv << "# storesep_compare_aero: case " << base.name << "; final state at t_final in reporting axes (x aft, y "

@@ -1,6 +1,6 @@
 // storesep_run: runs a case file and writes its trajectory, loads and summary.
 //
-// Usage: storesep_run <case.json> [--out DIR] [--quiet] [--plots]
+// Usage: storesep_run <case.json> [--out DIR] [--quiet] [--plots] [--vtk DIR]
 //
 // Reads and checks the whole case first (a bad or missing field: the key path and what was
 // expected, exit code 2, nothing run or written), checks that the output location can be
@@ -24,9 +24,20 @@
 // published); 2 bad input or an output location that cannot be written; 3 internal error;
 // 130 interrupted by SIGINT or SIGTERM (files written, marked partial).
 // --plots runs scripts/plot.sh on DIR afterwards (as output.plots does).
+// --vtk DIR writes, before the run, the paneled configuration at carriage of a case with the 3-D
+// panel method (aero model "panel", or the slender-body flowfield "panel") with Cp, mu, sigma, the
+// surface velocity and the wakes to DIR/panel_carriage.vtk for ParaView (runner/panel_vtk.hpp);
+// another case is bad input (exit code 2). E.g.
+//   build/examples/storesep_run examples/cases/generic_store_release_m06.json --vtk out/vtk
+// with "aero": {"model": "slender_body", "CA": ..., "flowfield": {"model": "panel"}}.
 
+#include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
+
+#include "runner/panel_vtk.hpp"
+#include "storesep/io/case_file/parse.hpp"
 
 #include "storesep/io/case_file/registry.hpp"
 #include "storesep/io/output/run_case.hpp"
@@ -37,7 +48,7 @@
 
 namespace {
 int usage() {
-  std::cerr << "usage: storesep_run <case.json> [--out DIR] [--quiet] [--plots]\n";
+  std::cerr << "usage: storesep_run <case.json> [--out DIR] [--quiet] [--plots] [--vtk DIR]\n";
   return storesep::io::output::bad_input;
 }
 }  // namespace
@@ -45,11 +56,13 @@ int usage() {
 int main(int argc, char** argv) {
   using namespace storesep;
   io::output::run_request req;
+  std::optional<std::filesystem::path> vtk_dir;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) req.out_dir = argv[++i];
     else if (a == "--quiet") req.quiet = true;
     else if (a == "--plots") req.plots = true;
+    else if (a == "--vtk" && i + 1 < argc) vtk_dir = argv[++i];
     else if (a == "--help" || a == "-h") return usage(), 0;
     else if (!a.empty() && a[0] == '-') return usage();
     else if (req.case_file.empty()) req.case_file = a;
@@ -57,6 +70,16 @@ int main(int argc, char** argv) {
   }
   if (req.case_file.empty()) return usage();
   req.plot_command = STORESEP_PLOT_SCRIPT;
+  if (vtk_dir) {
+    try {
+      const std::filesystem::path f =
+          examples::write_panel_vtk(io::case_file::parse_case_file(req.case_file), *vtk_dir);
+      std::cout << "storesep_run: wrote the paneled configuration at carriage to " << f.string() << "\n";
+    } catch (const invalid_input& e) {
+      std::cerr << "storesep_run: error in " << req.case_file.string() << ": " << e.what() << "\n";
+      return io::output::bad_input;
+    }
+  }
   try {
     return io::output::run_case(req, io::case_file::case_registry(), std::cout, std::cerr);
   } catch (const std::exception& e) {

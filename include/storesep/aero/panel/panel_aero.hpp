@@ -39,8 +39,8 @@
 /// triangular solves per iteration) plus O(store panels).
 ///
 /// Validity (`validity_warnings`): a run that does not start at the carriage pose, and the
-/// supercritical warning of panel_flowfield.hpp from the carriage solution's smallest surface
-/// Cp on the aircraft and store against Cp*(M∞).
+/// supercritical warning of panel_flowfield.hpp from the carriage solution's smallest wing
+/// surface Cp against Cp*(M∞).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

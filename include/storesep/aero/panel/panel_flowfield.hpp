@@ -13,8 +13,8 @@
 /// at the solver's Mach number (Göthert's rule inside `panel_method`).
 ///
 /// Validity (`flowfield_validity_warnings`, found by argument-dependent lookup from
-/// slender_body_aero, also through a grid): where the solution's smallest surface Cp on a
-/// closed (thick) component lies below the critical pressure coefficient Cp*(M∞) (sonic local
+/// slender_body_aero, also through a grid): where the solution's smallest surface Cp on the
+/// wings (`minimum_surface_pressure`) lies below the critical pressure coefficient Cp*(M∞) (sonic local
 /// flow: the isentropic relation with the local Mach number 1),
 /// the flow is locally supersonic and the linear potential (Prandtl–Glauert / Göthert) method
 /// is outside its validity: a warning naming the component and both values. It plays the part
@@ -48,8 +48,12 @@ inline double critical_pressure_coefficient(double mach) {
   return 2.0 / (g * mach * mach) * (std::pow((2.0 + (g - 1.0) * mach * mach) / (g + 1.0), g / (g - 1.0)) - 1.0);
 }
 
-/// The smallest Cp of a solution on the closed components of its mesh (thin sheets carry ΔCp,
-/// not a surface Cp) and where it is.
+/// The smallest Cp of a solution on the closed wings of its mesh and where it is: the wing's
+/// suction peak is what sets the critical Mach number (as Korn's estimate uses the wing). Other
+/// components are left out: pylons, fin roots, caps and flat bases have convex sharp edges where
+/// potential flow's velocity is unbounded, so their panel Cp grows without bound with refinement
+/// and says nothing about the freestream's critical Mach number; thin sheets carry ΔCp, not a
+/// surface Cp. A mesh without a closed wing: every closed component.
 struct surface_pressure_minimum {
   double cp = std::numeric_limits<double>::infinity();
   int panel = -1;
@@ -58,8 +62,10 @@ struct surface_pressure_minimum {
 
 inline surface_pressure_minimum minimum_surface_pressure(const surface_mesh& mesh, const Eigen::VectorXd& cp) {
   surface_pressure_minimum m;
+  bool wings = false;
+  for (const component& c : mesh.components) wings = wings || (c.type == surface_type::closed && c.role == component_role::wing);
   for (const component& c : mesh.components) {
-    if (c.type != surface_type::closed) continue;
+    if (c.type != surface_type::closed || (wings && c.role != component_role::wing)) continue;
     for (int i = c.first_panel; i < c.first_panel + c.panel_count; ++i)
       if (cp[i] < m.cp) {
         m.cp = cp[i];
@@ -79,7 +85,7 @@ inline std::optional<std::string> supercritical_warning(const surface_mesh& mesh
   std::ostringstream os;
   os.setf(std::ios::fixed);
   os.precision(2);
-  os << "M " << mach << ": the panel solution's smallest surface Cp " << std::setprecision(3) << m.cp
+  os << "M " << mach << ": the panel solution's smallest wing surface Cp " << std::setprecision(3) << m.cp
      << " (component '" << m.component << "') is below the critical Cp* " << cp_star
      << ": the flow is locally supersonic there; the panel method (linear potential flow with "
         "Goethert's rule) is valid only below the critical Mach number; results are outside its validity";
