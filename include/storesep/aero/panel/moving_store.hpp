@@ -30,6 +30,10 @@
 ///    store wakes) the iteration count is set by the aircraft–store coupling alone;
 ///  - the strengths, surface velocities and pressures as panel_method::solve gives them
 ///    (the same formulas, the same order of summation).
+/// Measured (benchmarks/aero_panel_bench.cpp, WL/AD half wing + pylon 1,888 panels, finned store
+/// 1,152, M 0.6, 2 threads on a shared 2-core machine): set-up 1.1 s; a new pose 0.37 s CPU
+/// (0.6 s wall) translated, 0.39 s pitched, 11–12 GMRES iterations; the cross-block fill
+/// (2 n_a n_s kernel evaluations) and the GMRES products ((n_a + n_s)² per iteration) dominate.
 /// Not supported: the pressure-Kutta iteration (`pressure_kutta` must be false).
 ///
 /// Immutable after construction: `solve` is const and thread-safe (the blocks of a pose are

@@ -12,6 +12,10 @@
 /// total air velocity relative to the aircraft is u∞_A + it), in physical (unstretched) A axes
 /// at the solver's Mach number (Göthert's rule inside `panel_method`).
 ///
+/// Cost: a direct evaluation sums over every panel and wake strip, about 28 µs CPU per point at
+/// 1,888 aircraft panels (benchmarks/aero_panel_bench.cpp; the lattice: 8 µs at 436 unknowns):
+/// for trajectories tabulate it (`flowfield_grid`, flowfield "grid" with "source": "panel").
+///
 /// Validity (`flowfield_validity_warnings`, found by argument-dependent lookup from
 /// slender_body_aero, also through a grid): where the solution's smallest surface Cp on the
 /// wings (`minimum_surface_pressure`) lies below the critical pressure coefficient Cp*(M∞) (sonic local
