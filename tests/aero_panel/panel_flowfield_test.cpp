@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <filesystem>
 #include <memory>
 
 #include "policy_fixtures.hpp"
@@ -27,6 +28,9 @@
 #include "storesep/aero/panel/panel_flowfield.hpp"
 #include "storesep/aero/slender_body_aero.hpp"
 #include "storesep/aero/store/generic_store.hpp"
+#include "storesep/io/case_file/build.hpp"
+#include "storesep/io/case_file/build_slender_body.hpp"
+#include "storesep/io/case_file/parse.hpp"
 
 // Every test file is one namespace (tests/CMakeLists.txt: unity builds).
 namespace STORESEP_UNITY_ID {
@@ -146,6 +150,56 @@ TEST_CASE("The panel flowfield warns above the critical Mach number (its smalles
   // Through a grid, as slender_body_aero finds it.
   const aero::aircraft::flowfield_grid<panel_flowfield> g(high, aero::aircraft::store_path_box(test::carriage_cg_A(), 3.0, 0.2, 0.1, 0.1, 0.05), 0.2);
   CHECK(aero::aircraft::flowfield_validity_warnings(g, 0.95).size() == 1);
+}
+
+
+TEST_CASE("The case file's slender-body flowfield \"panel\", direct and through the grid, loads the store at carriage",
+          "[aero_panel][panel_flowfield][case_file]") {
+  using namespace storesep::io::case_file;
+  case_spec c = parse_case_file(std::filesystem::path(STORESEP_TEST_DATA_DIR) / "generic_store_release_m06.json");
+  const flight_condition<double> fc = build_flight(c.flight);
+  slender_body_spec sb = std::get<slender_body_spec>(c.aero);
+  const case_spec lattice = [&] {
+    case_spec l = c;
+    slender_body_spec m = sb;
+    m.flowfield.model = flowfield_kind::vortex_lattice;
+    l.aero = m;
+    return l;
+  }();
+  panel_solver_spec ps;
+  ps.paneling.body = {24, 12};
+  ps.paneling.surface = {6, 0};
+  sb.flowfield.model = flowfield_kind::panel;
+  sb.flowfield.panel = ps;
+  c.aero = sb;
+  const aero_build direct = build_aero(c, fc);
+  CHECK(direct.description.find("3-D panel flowfield, evaluated directly") != std::string::npos);
+  sb.flowfield.model = flowfield_kind::grid;
+  sb.flowfield.source = flowfield_source::panel;
+  sb.flowfield.spacing = 0.2;
+  sb.flowfield.drop_distance = 0.5;
+  sb.flowfield.lateral_half_width = 0.2;
+  sb.flowfield.aft_drift = 0.2;
+  sb.flowfield.margin = 0.1;
+  sb.flowfield.path_tolerance = 0.5;  // the uniform grid: this checks the wiring, not the refinement
+  c.aero = sb;
+  const aero_build gridded = build_aero(c, fc);
+  CHECK(gridded.description.find("3-D panel flowfield through a precomputed grid") != std::string::npos);
+  const aero_build l = build_aero(lattice, fc);
+
+  const rigid_body_state<double> x = make_carriage_placement(c.carriage).carriage_state(fc);
+  const store_airflow<double> air = compute_airflow(x, fc);
+  const mass_properties<double> mp(c.store.mass, Eigen::Matrix3d(Eigen::Vector3d(c.store.Ixx, c.store.Iyy, c.store.Izz).asDiagonal()),
+                                   Eigen::Vector3d(-c.store.cg_from_nose, 0, 0));
+  const load_query<double> q{0.0, x, air, fc, mp};
+  const aero_coefficients<double> d = direct.aero.coefficients(q), g = gridded.aero.coefficients(q), v = l.aero.coefficients(q);
+  std::cout << "slender body at carriage, M 0.6: in the panel flowfield CN " << d.CN << " Cm " << d.Cm << " (grid: CN "
+            << g.CN << " Cm " << g.Cm << "), in the lattice flowfield CN " << v.CN << " Cm " << v.Cm << "\n";
+  // The same slender body in two linear-potential fields of the same wing and pylon: same signs.
+  CHECK(d.CN * v.CN > 0.0);
+  CHECK(d.Cm * v.Cm > 0.0);
+  CHECK(g.CN * d.CN > 0.0);
+  CHECK(d.CA == v.CA);
 }
 
 }  // namespace STORESEP_UNITY_ID
