@@ -4,6 +4,9 @@
 
 #include "storesep/aero/panel/paneling.hpp"
 
+#include "storesep/aero/panel/influence.hpp"
+#include "storesep/aero/panel/mesh_checks.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -135,10 +138,11 @@ struct section_frame {
   double chord = 0.0;
   geometry::airfoil_section airfoil;
 
-  /// z_c [m]: c ∫₀^f dz_c/dx dx (Simpson, 64 intervals per unit chord).
+  /// z_c [m]: c ∫₀^f dz_c/dx dx (Simpson, 1024 intervals per unit chord: the kink of the NACA
+  /// mean line's slope at p costs O(h²), about 1e-8 c).
   double camber(double f) const {
     if (airfoil.camber.kind() == geometry::camber_kind::none || f <= 0.0) return 0.0;
-    int n = std::max(2, static_cast<int>(std::ceil(64.0 * f)));
+    int n = std::max(2, static_cast<int>(std::ceil(1024.0 * f)));
     if (n % 2) ++n;
     const double h = f / n;
     double s = airfoil.camber.slope(0.0) + airfoil.camber.slope(f);
@@ -420,6 +424,7 @@ STORESEP_DECL surface_mesh mesh_revolution(std::string name, component_role role
     }
   b.end();
   compute_neighbours(m);
+  validate_mesh(m, "mesh");  // a guard: a body mesh that fails here is a bug, never quietly used
   return m;
 }
 
@@ -644,6 +649,7 @@ STORESEP_DECL surface_mesh mesh_aircraft(const aircraft::aircraft_configuration&
   for (std::size_t i = 0; i < aircraft.bodies.size(); ++i)
     append(m, detail_paneling::mesh_placed_body_at(aircraft.bodies[i], paneling.body,
                                                    "aircraft.bodies[" + std::to_string(i) + "]", "paneling.body"));
+  validate_mesh(m, "mesh");  // a guard (see mesh_checks.hpp)
   return m;
 }
 
@@ -723,6 +729,7 @@ STORESEP_DECL surface_mesh mesh_store(const geometry::store_geometry& store, dou
   }
   for (auto& c : m.components) c.on_store = true;
   compute_neighbours(m);
+  validate_mesh(m, "mesh");  // a guard (see mesh_checks.hpp)
   return m;
 }
 
@@ -764,6 +771,18 @@ STORESEP_DECL surface_mesh placed(const surface_mesh& store_B, const Eigen::Matr
   surface_mesh m = store_B;
   for (auto& v : m.vertices) v = cg_A + R_AB * v;
   return m;
+}
+
+STORESEP_DECL std::vector<panel_geometry> panel_geometries(const surface_mesh& mesh) {
+  std::vector<panel_geometry> out;
+  out.reserve(mesh.panels.size());
+  for (const auto& p : mesh.panels) {
+    const int n = p[3] < 0 ? 3 : 4;
+    Eigen::Vector3d c[4];
+    for (int k = 0; k < n; ++k) c[k] = mesh.vertices[static_cast<std::size_t>(p[static_cast<std::size_t>(k)])];
+    out.push_back(panel_geometry::from_corners(c, n));
+  }
+  return out;
 }
 
 STORESEP_DECL void compute_neighbours(surface_mesh& mesh) {
