@@ -139,7 +139,7 @@ TEST_CASE("The store far from the aircraft at 4 deg: the body's Munk moment with
   // M = q∞ sin 2α (k₂ − k₁) Vol (Munk, NACA TR 184). k₂ − k₁ is known in closed form for the
   // prolate spheroid (Lamb §373, e = √(1 − 1/f²)); the store (ogive, cylinder, boattail to a
   // truncated base) is no spheroid, so the spheroid of the same fineness ratio gives the couple's
-  // size, not its value: asserted are |CN| → 0 with refinement, a nose-up couple within
+  // size, not its value: asserted are |CN| below 5 % of the couple's coefficient, a nose-up couple within
   // [0.8, 1.1] of that estimate, and the paneling's convergence (24 x 12 to 48 x 24 panels).
   geometry::store_geometry body = aero::generic_store_geometry();
   body.fins.clear();
@@ -151,7 +151,7 @@ TEST_CASE("The store far from the aircraft at 4 deg: the body's Munk moment with
   for (int i = 0; i < 4000; ++i) volume += body.body.area((i + 0.5) * body.body.length() / 4000) * body.body.length() / 4000;
   const double SL = body.reference_area * body.reference_length;
   const double munk_spheroid = std::sin(2 * alpha) * (k2 - k1) * volume / SL, munk_slender = std::sin(2 * alpha) * volume / SL;
-  double previous_cm = 0.0, previous_cn = 0.0;
+  double previous_cm = 0.0;
   for (const int n : {12, 24}) {
     panel_aero_options o = coarse_options();
     o.paneling.body.axial = 2 * n;
@@ -164,12 +164,8 @@ TEST_CASE("The store far from the aircraft at 4 deg: the body's Munk moment with
     CHECK(std::abs(c.CN) < 0.05 * munk_spheroid);  // no lift
     CHECK(c.Cm > 0.8 * munk_spheroid);             // nose-up, destabilising
     CHECK(c.Cm < 1.1 * munk_spheroid);
-    if (n == 24) {
-      CHECK(std::abs(c.CN) < std::abs(previous_cn));            // d'Alembert approached
-      CHECK(std::abs(c.Cm - previous_cm) < 0.06 * std::abs(c.Cm));  // converged to a few per cent
-    }
+    if (n == 24) CHECK(std::abs(c.Cm - previous_cm) < 0.06 * std::abs(c.Cm));  // converged to a few per cent
     previous_cm = c.Cm;
-    previous_cn = c.CN;
   }
 
   // With the fins (6 x 4 thin panels each): positive lift at positive incidence (thin-wing

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -127,6 +128,25 @@ inline Eigen::Vector3d stretched_velocity(const posed_set& a, const posed_set& s
   return q;
 }
 
+/// Per panel edge: the index (in the mesh's own wake order) of the wake shed there, or −1
+/// (panel_method.ipp's trailing_edge_wake).
+inline std::vector<std::array<int, 4>> trailing_edge_wakes(const surface_mesh& m) {
+  std::vector<std::array<int, 4>> t(m.panel_count(), {-1, -1, -1, -1});
+  int w = 0;
+  for (const component& c : m.components)
+    for (const trailing_edge_segment& te : c.trailing_edge) {
+      const auto& q = m.panels[static_cast<std::size_t>(te.upper)];
+      const int corners = q[3] < 0 ? 3 : 4;
+      for (int k = 0; k < corners; ++k) {
+        const int a = q[static_cast<std::size_t>(k)], b = q[static_cast<std::size_t>((k + 1) % corners)];
+        if ((a == te.vertex_a && b == te.vertex_b) || (a == te.vertex_b && b == te.vertex_a))
+          t[static_cast<std::size_t>(te.upper)][static_cast<std::size_t>(k)] = w;
+      }
+      ++w;
+    }
+  return t;
+}
+
 inline double isentropic(double mach, double bracket) {
   if (mach == 0.0) return bracket;
   const double g = 1.4, m2 = mach * mach;
@@ -216,7 +236,8 @@ STORESEP_DECL panel_solution aircraft_store_system::solve(const store_pose& pose
           "a finite, non-zero freestream [m/s] (the pressure coefficient's reference)");
   require(pose.R_AB.allFinite() && pose.cg_A.allFinite(), "store pose", pose.cg_A.transpose(), "a finite pose");
   const detail::posed_set& a = *B.a;
-  const detail::posed_set s(placed_store(B.store, pose), B.mach, B.options.wake_length);
+  const surface_mesh store_A = placed_store(B.store, pose);
+  const detail::posed_set s(store_A, B.mach, B.options.wake_length);
   const Eigen::Index na = a.size(), ns = s.size(), n = na + ns;
 
   // The blocks of this pose.
@@ -329,21 +350,55 @@ STORESEP_DECL panel_solution aircraft_store_system::solve(const store_pose& pose
         cp = detail::isentropic(B.mach, (v_rel.squaredNorm() - q.squaredNorm()) / v2);
         lin = -2.0 * v_rel.dot(u) / v2;
       };
-      if (!p.set.thin[j]) {
-        const Eigen::Vector3d u = B.frame.to_physical_velocity(grad + out.source[k] * p.set.stretched[j].normal);
-        out.surface_velocity.col(k) = v_rel + u;
-        cp_of(u, out.pressure_coefficient[k], out.pressure_coefficient_linear[k]);
-      } else {
-        const Eigen::Vector3d mean = detail::stretched_velocity(a, s, out, p.set.stretched[j].centroid, f);
-        double cu, lu, cl, ll;
-        cp_of(B.frame.to_physical_velocity(mean + 0.5 * grad), cu, lu);
-        cp_of(B.frame.to_physical_velocity(mean - 0.5 * grad), cl, ll);
-        out.surface_velocity.col(k) = v_rel + B.frame.to_physical_velocity(mean);
-        out.pressure_coefficient[k] = cl - cu;
-        out.pressure_coefficient_linear[k] = ll - lu;
-      }
+      if (p.set.thin[j]) continue;  // below: the ring forces
+      const Eigen::Vector3d u = B.frame.to_physical_velocity(grad + out.source[k] * p.set.stretched[j].normal);
+      out.surface_velocity.col(k) = v_rel + u;
+      cp_of(u, out.pressure_coefficient[k], out.pressure_coefficient_linear[k]);
     }
   });
+  // Thin sheets (panel_method.ipp's thin_sheet_loads): the mean velocity at the centroids from
+  // every singularity, then ΔCp from the Kutta–Joukowski force of the ring edges.
+  auto thin_loads = [&](const surface_mesh& m, const detail::posed_set& p, Eigen::Index offset, Eigen::Index wake_offset) {
+    std::vector<std::size_t> thin;
+    for (std::size_t i = 0; i < p.set.size(); ++i)
+      if (p.set.thin[i]) thin.push_back(i);
+    if (thin.empty()) return;
+    const std::vector<std::array<int, 4>> te = detail::trailing_edge_wakes(m);
+    Eigen::Matrix3Xd v_rel(3, p.size());
+    parallel_for(static_cast<std::ptrdiff_t>(thin.size()), B.options.threads, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+      for (std::ptrdiff_t t = begin; t < end; ++t) {
+        const std::size_t i = thin[static_cast<std::size_t>(t)];
+        const Eigen::Index c = offset + static_cast<Eigen::Index>(i);
+        v_rel.col(static_cast<Eigen::Index>(i)) = onset.relative_velocity(p.set.physical[i].centroid, p.set.on_store[i] != 0);
+        out.surface_velocity.col(c) = v_rel.col(static_cast<Eigen::Index>(i)) +
+                                      B.frame.to_physical_velocity(detail::stretched_velocity(a, s, out, p.set.stretched[i].centroid, f));
+      }
+    }, 1);
+    for (std::size_t i : thin) {
+      const auto& q = m.panels[i];
+      const int corners = q[3] < 0 ? 3 : 4;
+      const Eigen::Index c = offset + static_cast<Eigen::Index>(i);
+      Eigen::Vector3d force = Eigen::Vector3d::Zero(), force_linear = Eigen::Vector3d::Zero();
+      for (int k = 0; k < corners; ++k) {
+        const Eigen::Vector3d dl = m.vertices[static_cast<std::size_t>(q[static_cast<std::size_t>((k + 1) % corners)])] -
+                                   m.vertices[static_cast<std::size_t>(q[static_cast<std::size_t>(k)])];
+        const int j = m.neighbours[i][static_cast<std::size_t>(k)];
+        const int wake = te[i][static_cast<std::size_t>(k)];
+        const bool shared = j >= 0 && p.set.thin[static_cast<std::size_t>(j)];
+        const double across = shared ? out.doublet[offset + j] : wake >= 0 ? out.wake_doublet[wake_offset + wake] : 0.0;
+        const double gamma = (shared ? 0.5 : 1.0) * (out.doublet[c] - across);
+        const Eigen::Vector3d v_edge = shared ? Eigen::Vector3d(0.5 * (out.surface_velocity.col(c) + out.surface_velocity.col(offset + j)))
+                                              : Eigen::Vector3d(out.surface_velocity.col(c));
+        force += gamma * dl.cross(v_edge);
+        force_linear += gamma * dl.cross(Eigen::Vector3d(v_rel.col(static_cast<Eigen::Index>(i))));
+      }
+      const double scale = 2.0 / (v2 * p.set.physical[i].area);
+      out.pressure_coefficient[c] = scale * force.dot(p.set.physical[i].normal);
+      out.pressure_coefficient_linear[c] = scale * force_linear.dot(p.set.physical[i].normal);
+    }
+  };
+  thin_loads(B.aircraft, a, 0, 0);
+  thin_loads(store_A, s, na, static_cast<Eigen::Index>(a.set.wakes.size()));
   return out;
 }
 
