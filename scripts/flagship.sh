@@ -8,7 +8,14 @@
 #   out/generic_store_release_m06/   the subsonic companion, M 0.6 at the same altitude
 #   out/generic_store_release/release_overlay.png   both releases together (x, y, z, phi, theta, psi)
 #   out/generic_store_release/aero_models/          the aero-model comparison at M 0.95 (none,
-#                                    freestream slender body, lattice grid, lattice direct)
+#                                    freestream slender body, lattice grid, lattice direct, 3-D
+#                                    panel method: carriage loads and trajectories side by side;
+#                                    the panel and lattice runs carry the validity warning)
+#   out/generic_store_release_m06/aero_models/      the same comparison at M 0.6, inside validity
+#   out/generic_store_release_m06_panel/            the M 0.6 release with the panel method's store
+#                                    loads, its paneled configuration at carriage
+#                                    (panel_carriage.vtk: Cp, mu, sigma, velocity, wakes, for
+#                                    ParaView) and panel_carriage_Cp.png (scripts/plot_cp.sh)
 # Installs what is missing, configures and builds the example programs in build/ (or
 # $STORESEP_BUILD_DIR); works from a fresh clone. The store and wing/pylon dimensions are
 # open-literature approximations (see the case files' notes).
@@ -36,5 +43,13 @@ out='$out/release_overlay.png'; len='$len'; title='generic store release from th
   "$here/examples/plots/overlay.gp"
 echo "flagship.sh: wrote $out/release_overlay.png"
 
-# The aero models on the same release (a few seconds, the direct lattice evaluation included).
+# The aero models on the same release (about two minutes each: the panel method runs with 1 ms
+# steps; the direct lattice evaluation is left out at M 0.6).
 "$build/examples/storesep_compare_aero" examples/cases/generic_store_release.json --out "$out/aero_models"
+"$build/examples/storesep_compare_aero" examples/cases/generic_store_release_m06.json --out "$out06/aero_models" --no-direct
+
+# The 3-D panel method's release at M 0.6 (about a minute) and the picture of its carriage Cp.
+outp="$here/out/generic_store_release_m06_panel"
+"$build/examples/storesep_run" examples/cases/generic_store_release_m06_panel.json --out "$outp" --vtk "$outp"
+"$here/scripts/plot.sh" "$outp"
+"$here/scripts/plot_cp.sh" "$outp/panel_carriage.vtk" Cp "$outp/panel_carriage_Cp.png"

@@ -44,7 +44,7 @@ awk -v field="$field" '
 gnuplot <<GP
 set terminal pngcairo size 1400,1000 font ",11"
 set output "$png"
-set title "$(basename "$vtk"): $field on the panels (wakes not drawn)"
+set title "$(basename "$vtk"): $field on the panels (wakes not drawn)" noenhanced
 set view equal xyz
 set view 110, 35, 1.0
 set xlabel "x_A [m]"; set ylabel "y_A [m]"; set zlabel "-z_A [m]"

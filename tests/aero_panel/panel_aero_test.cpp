@@ -214,9 +214,14 @@ TEST_CASE("panel_aero refuses a run at another Mach number or CG and warns away 
   const std::vector<std::string> w = model.validity_warnings(run_context<double>{fc, store_mass(), away});
   REQUIRE(!w.empty());
   CHECK(w[0].find("away from the carriage pose") != std::string::npos);
-  // At M 0.2 (Cp* = -17.6) no surface Cp of this solution comes near the critical one.
+  // At M 0.2 (Cp* = -17.6) no surface Cp of this solution comes near the critical one: the one
+  // warning left is the finned store's fin-root warning (the junction is not modelled).
   const flight_condition<double> slow = flight(0.2);
-  CHECK(make_model(0.2, test::carriage_cg_A()).validity_warnings(run_context<double>{slow, store_mass(), carriage}).empty());
+  const std::vector<std::string> w_slow =
+      make_model(0.2, test::carriage_cg_A()).validity_warnings(run_context<double>{slow, store_mass(), carriage});
+  REQUIRE(w_slow.size() == 1);
+  CHECK(w_slow[0].find("root edges are free edges") != std::string::npos);
+  CHECK(w.back().find("root edges are free edges") != std::string::npos);
   CHECK_THROWS_AS(panel_aero(aero::generic_store_geometry(), aero::generic_store_cg_station, 0.3,
                              aero::carriage_placement{test::carriage_cg_A()}, test::coarse_wlad(), 1.1, coarse_options()),
                   invalid_input);

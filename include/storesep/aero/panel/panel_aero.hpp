@@ -38,7 +38,19 @@
 /// Cost per query: one pose of aircraft_store_system (moving_store.hpp: the cross blocks, two
 /// triangular solves per iteration) plus O(store panels).
 ///
-/// Validity (`validity_warnings`): a run that does not start at the carriage pose, and the
+/// **Fin–body junction (not modelled; a validity warning in every run of a finned store):** a fin
+/// is paneled up to the body surface and its root edge is a free edge (paneling.hpp), so its
+/// bound circulation is shed at the root as a vortex instead of continuing into the body, and
+/// the body carries no fin-induced lift. Each fin then acts as an isolated panel of half the
+/// aspect ratio of the fin pair: the finned generic store alone at 4° gives CN 0.186 against
+/// slender-body theory's 0.396 and Cm +0.09 against −0.42 (tests/aero_panel/panel_aero_test.cpp),
+/// i.e. the store's static stability is underestimated. The junction needs the fins' doublet
+/// sheets carried through the body (or the body's panels cut along the fin roots with a wake
+/// from each root trailing edge); until then the model is for the body's thickness and the
+/// aircraft interference, not for finned-store trajectories.
+///
+/// Validity (`validity_warnings`): a run that does not start at the carriage pose, the fin-root
+/// warning above for a finned store, and the
 /// supercritical warning of panel_flowfield.hpp from the carriage solution's smallest wing
 /// surface Cp against Cp*(M∞).
 
@@ -116,6 +128,7 @@ class panel_aero {
     require(std::isfinite(mach) && mach >= 0.0 && mach < 1.0, "flight.mach", mach, "a subsonic freestream (0 <= M < 1)",
             "the panel method is a subsonic (Prandtl-Glauert / Goethert) method");
     options_.validate("aero");
+    has_fins_ = !geometry.fins.empty();
     reference_area_ = geometry.reference_area;
     reference_length_ = geometry.reference_length;
     surface_mesh store_B = mesh_store(geometry, cg_from_nose, options_.paneling);
@@ -158,6 +171,7 @@ class panel_aero {
   std::vector<std::string> validity_warnings(const run_context<double>& ctx) const {
     std::vector<std::string> out;
     if (auto w = start_pose_warning(ctx)) out.push_back(*w);
+    if (has_fins_) out.push_back(fin_root_warning);
     const double M = ctx.flight.mach();
     const double V = ctx.flight.airspeed;
     if (V > 0.0) {
@@ -236,6 +250,14 @@ class panel_aero {
   const carriage_placement& carriage() const { return carriage_; }
   const panel_aero_options& options() const { return options_; }
 
+ /// The fin-body junction is not modelled (see the file comment): said in every run of a finned store.
+  static constexpr const char* fin_root_warning =
+      "panel model: the fins' root edges are free edges on the body (their circulation is not carried into the "
+      "body and the body carries no fin-induced lift), so each fin acts as an isolated low-aspect-ratio panel: "
+      "fin lift is about half of slender-body theory's (the finned store alone at 4 deg: CN 0.19 against 0.40, "
+      "Cm +0.09 against -0.42) and the store's static stability is underestimated; use the panel model for the "
+      "body's thickness and interference, not for a finned store's trajectory";
+
  private:
   std::optional<std::string> start_pose_warning(const run_context<double>& ctx) const {
     const rigid_body_state<double> c = carriage_.carriage_state(ctx.flight);
@@ -250,6 +272,7 @@ class panel_aero {
     return os.str();
   }
 
+  bool has_fins_ = false;
   double CA_;
   double cg_from_nose_;
   carriage_placement carriage_;

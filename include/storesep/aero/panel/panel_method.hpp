@@ -64,10 +64,18 @@ struct panel_method_options {
   bool pressure_kutta = false;    ///< iterate the wake doublets until ΔCp_TE → 0
   int pressure_kutta_iterations = 10;
   int threads = 0;                ///< 0: all cores; results bit-identical for any count
+  /// Guard on the dense system (memory 16 N² bytes for the doublet and source matrices:
+  /// 1 GB at 8,000 panels), checked before any work.
+  int max_panels = 8000;
 
   /// Throws `invalid_input` naming `path`.<field>.
   STORESEP_DECL void validate(const std::string& path) const;
 };
+
+/// Throws `invalid_input` naming `path` when `panels` exceeds `options.max_panels` (before any
+/// work: the message gives the memory the dense matrices would take).
+STORESEP_DECL void require_panel_budget(std::size_t panels, const panel_method_options& options,
+                                        const std::string& path);
 
 /// The onset flow, A axes, physical (report 000 eqs. 7–8).
 struct onset_flow {

@@ -195,6 +195,7 @@ STORESEP_DECL aircraft_store_system::aircraft_store_system(surface_mesh aircraft
   require(!options.pressure_kutta, "aero.pressure_kutta", "true",
           "false: the moving-store solver has no pressure-Kutta iteration (Morino's condition only)",
           "the aircraft-alone panel flowfield (panel_flowfield.hpp) takes it");
+  require_panel_budget(aircraft_A.panel_count() + store_B.panel_count(), options, "aero.paneling");
   check_roles(aircraft_A, false, "aircraft mesh");
   check_roles(store_B, true, "store mesh");
   require(reference.R_AB.allFinite() && reference.cg_A.allFinite() &&

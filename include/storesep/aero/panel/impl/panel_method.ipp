@@ -26,6 +26,17 @@ STORESEP_DECL void panel_method_options::validate(const std::string& path) const
   require(pressure_kutta_iterations >= 1 && pressure_kutta_iterations <= 100, path + ".pressure_kutta_iterations",
           pressure_kutta_iterations, "1 to 100 Newton iterations");
   require(threads >= 0, path + ".threads", threads, "a thread count >= 0 (0: all cores)");
+  require(max_panels >= 1 && max_panels <= 40000, path + ".max_panels", max_panels,
+          "a panel budget from 1 to 40,000 (the dense matrices take 16 N^2 bytes: 25 GB at 40,000)");
+}
+
+STORESEP_DECL void require_panel_budget(std::size_t panels, const panel_method_options& options,
+                                        const std::string& path) {
+  const double gigabytes = 16.0 * double(panels) * double(panels) / 1e9;
+  require(panels <= static_cast<std::size_t>(options.max_panels), path, panels,
+          "at most max_panels = " + std::to_string(options.max_panels) + " panels (this paneling's dense matrices would take " +
+              storesep::detail::to_text(std::round(gigabytes * 10.0) / 10.0) + " GB)",
+          "coarsen the paneling, or raise max_panels");
 }
 
 namespace detail {
@@ -227,6 +238,7 @@ STORESEP_DECL panel_method::panel_method(surface_mesh mesh_A, double mach, panel
   require(std::isfinite(mach) && mach >= 0.0 && mach < 1.0, "mach", mach,
           "a subsonic Mach number 0 <= M < 1 (Prandtl-Glauert / Goethert rule)");
   options.validate("panel_method");
+  require_panel_budget(mesh_A.panel_count(), options, "mesh.panels");
   detail::check_mesh(mesh_A);
   validate_mesh(mesh_A, "mesh");  // closure, edges, orientation, neighbours, trailing edges (mesh_checks.hpp)
   auto sys = std::make_shared<detail::panel_system>();

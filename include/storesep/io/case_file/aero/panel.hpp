@@ -103,6 +103,7 @@ struct panel_solver_spec {
   double far_field_factor = 5.0;  ///< influence.hpp default_far_field_factor
   bool pressure_kutta = false;
   int threads = 0;  ///< 0: all cores (results bit-identical for any count)
+  int max_panels = 8000;  ///< the dense system's guard (panel_method_options::max_panels)
   bool operator==(const panel_solver_spec&) const = default;
   template <class Archive>
   void serialize(Archive& a) {
@@ -112,6 +113,7 @@ struct panel_solver_spec {
                "the multipole switch distance in panel diameters, 1 to 1000 (influence.hpp)");
     a.flag("pressure_kutta", pressure_kutta);
     a.custom("threads", threads, bounded_count_codec<0, 1024>{});
+    a.custom("max_panels", max_panels, bounded_count_codec<1, 40000>{});
   }
 };
 

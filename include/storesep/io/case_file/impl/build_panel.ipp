@@ -41,6 +41,7 @@ STORESEP_DECL aero::panel::panel_method_options make_panel_method_options(const 
   o.far_field_factor = s.far_field_factor;
   o.pressure_kutta = s.pressure_kutta;
   o.threads = s.threads;
+  o.max_panels = s.max_panels;
   return o;
 }
 
