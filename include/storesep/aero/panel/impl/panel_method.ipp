@@ -35,7 +35,7 @@ STORESEP_DECL void require_panel_budget(std::size_t panels, const panel_method_o
   const double gigabytes = 16.0 * double(panels) * double(panels) / 1e9;
   require(panels <= static_cast<std::size_t>(options.max_panels), path, panels,
           "at most max_panels = " + std::to_string(options.max_panels) + " panels (this paneling's dense matrices would take " +
-              storesep::detail::to_text(std::round(gigabytes * 10.0) / 10.0) + " GB)",
+              std::to_string(static_cast<long long>(std::ceil(gigabytes))) + " GB)",
           "coarsen the paneling, or raise max_panels");
 }
 
