@@ -20,6 +20,9 @@ target_link_libraries(storesep_bench PRIVATE benchmark::benchmark storesep::comp
 add_executable(storesep_bench_check main.cpp ${bench_sources})
 target_link_libraries(storesep_bench_check PRIVATE benchmark::benchmark storesep::compiled storesep_warnings)
 target_compile_options(storesep_bench_check PRIVATE -O0)
+# One unity unit: the check only proves the files compile and link, and compiling them together
+# parses the benchmark and storesep headers once (measured: see the commit).
+set_target_properties(storesep_bench_check PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
 # Timings need an optimised build: the build type's flags (Release: -O3 -DNDEBUG) are used;
 # without a build type there would be none, so -O2 is added then.

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <vector>
 
 #include "fixtures.hpp"
 #include "support/coarse_settings.hpp"
@@ -27,7 +28,9 @@ TEST_CASE("fp2d: NACA 0012 subcritical lift lies between the Prandtl-Glauert and
   planar_solver_settings s;
   s.alpha = degrees(2.0);
   const auto incompressible = planar_full_potential(grid, s).solve();
-  for (double mach : {0.3, 0.5, 0.6}) {
+  // Under the sanitizers M 0.6 alone (the same code path, the same grid and checks).
+  const std::vector<double> machs = full_or_coarse(std::vector<double>{0.3, 0.5, 0.6}, std::vector<double>{0.6});
+  for (double mach : machs) {
     s.mach = mach;
     s.relaxation = 1.3;  // over-relaxed Picard: 17 iterations at M 0.6 instead of 28
     s.tolerance = 1e-8;

@@ -138,7 +138,11 @@ TEST_CASE("fp2d: NACA 0012 at alpha 0, M 0.80 and 0.85 from a symmetric start st
   // h = 1/32 for M 0.80, 0.85 and (the [.slow] case) 0.90; h = 1/24 here for the run time. Nothing here breaks the symmetry but
   // round-off (the grid is symmetric about y = 0, the Jacobian's colouring is not): the test
   // guards against a scheme or a start that does.
-  check_symmetric_branch(full_or_coarse(24, 16), {0.80, 0.85});
+  // Under the sanitizers one Mach number (the same code path) at h = 1/16.
+  if (storesep::test::coarse_under_sanitizers)
+    check_symmetric_branch(16, {0.85});
+  else
+    check_symmetric_branch(24, {0.80, 0.85});
 }
 
 TEST_CASE("fp2d: NACA 0012 at alpha 0, M 0.90 stays symmetric", "[.slow][aero_full_potential][fp2d]") {
