@@ -138,6 +138,16 @@ class panel_method {
   /// The cluster field of a solution of this method (immutable, thread-safe queries); null when
   /// `cluster_factor` is 0.
   STORESEP_DECL std::shared_ptr<const cluster_field> cluster_field_of(const panel_solution& s) const;
+  /// Perturbation potential φ [m²/s] of every singularity of `s` at the points (physical, A
+  /// axes), by the direct sum over the panels and wake strips. The Göthert stretch maps the
+  /// potential unchanged, φ(x, y, z) = φ'(x/β, y, z), so that ∇φ is `perturbation_velocities`.
+  /// Inside a closed component it is 0 (the internal Dirichlet condition, report 000 eq. 6), on
+  /// its outer surface μ; it jumps by the wake's μ_w across a wake sheet. The field-box boundary
+  /// of the full-potential model takes it (report 000 eq. 4: the far field from the integral
+  /// representation). Parallel over the points with `options().threads`; bit-identical for any
+  /// count.
+  STORESEP_DECL void perturbation_potentials(const panel_solution& s, const Eigen::Matrix3Xd& points_A,
+                                             Eigen::VectorXd& out) const;
   /// The direct sum over every panel and wake strip (the cluster field's reference).
   STORESEP_DECL void direct_perturbation_velocities(const panel_solution& s, const Eigen::Matrix3Xd& points_A,
                                                     Eigen::Matrix3Xd& out_A) const;

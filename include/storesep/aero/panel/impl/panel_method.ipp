@@ -87,6 +87,22 @@ struct panel_system {
     return q;
   }
 
+  /// Stretched-frame perturbation potential at a stretched point (report 000 eq. 4 without the
+  /// field term: Σ σ K_σ + Σ μ K_μ over the panels and the wake strips).
+  double stretched_potential(const panel_solution& s, const Eigen::Vector3d& x) const {
+    double phi = 0.0;
+    const double f = options.far_field_factor;
+    for (std::size_t j = 0; j < set.size(); ++j) {
+      const potential_influence p = potential_at(set.stretched[j], x, f);
+      const Eigen::Index k = static_cast<Eigen::Index>(j);
+      phi += s.doublet[k] * p.doublet;
+      if (!set.thin[j]) phi += s.source[k] * p.source;
+    }
+    for (std::size_t w = 0; w < set.wakes.size(); ++w)
+      phi += s.wake_doublet[static_cast<Eigen::Index>(w)] * potential_at(set.wakes[w].geometry, x, f).doublet;
+    return phi;
+  }
+
   /// Closed panel j: q = V_rel + u(∇'μ + σ' n'), Cp from the quasi-steady Bernoulli bracket.
   panel_pressure pressure_at(const panel_solution& s, const onset_flow& onset, double v2, std::size_t j) const {
     return detail::closed_panel_pressure(set, gradient[j], frame, mach, j, s.doublet,
@@ -299,6 +315,17 @@ STORESEP_DECL void panel_method::direct_perturbation_velocities(const panel_solu
     for (std::ptrdiff_t k = begin; k < end; ++k)
       out_A.col(k) = sys.frame.to_physical_velocity(
           sys.stretched_velocity(s, sys.frame.to_stretched(points_A.col(k))));
+  }, 1);
+}
+
+STORESEP_DECL void panel_method::perturbation_potentials(const panel_solution& s, const Eigen::Matrix3Xd& points_A,
+                                                         Eigen::VectorXd& out) const {
+  const detail::panel_system& sys = *sys_;
+  require_solution_of(sys, s);
+  out.resize(points_A.cols());
+  parallel_for(points_A.cols(), sys.options.threads, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    for (std::ptrdiff_t k = begin; k < end; ++k)
+      out[k] = sys.stretched_potential(s, sys.frame.to_stretched(points_A.col(k)));
   }, 1);
 }
 
