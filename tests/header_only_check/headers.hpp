@@ -48,6 +48,7 @@
 #include "storesep/aero/full_potential/cut_cells.hpp"
 #include "storesep/aero/full_potential/field_solver.hpp"
 #include "storesep/aero/full_potential/volume_integral.hpp"
+#include "storesep/aero/full_potential/full_potential_flowfield.hpp"
 // io (compiled-io); not io/case_file/registry.hpp: in the header-only form it instantiates all
 // 47 integrator x controller simulators in each translation unit.
 #include "storesep/io/case_file/build.hpp"
