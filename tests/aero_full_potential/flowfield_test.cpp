@@ -94,18 +94,24 @@ double max_error(const aero::full_potential::full_potential_flowfield& f, const 
 TEST_CASE("fp flowfield: incompressible sphere against the exact dipole, inside, near and outside the box, two grids",
           "[aero_full_potential][fp_flowfield][coarse_under_sanitizers]") {
   // Exact: the dipole above (|u'| ≤ 1 U at the wall, 0.5/r³ on the axis). Errors |Δu'|/U, max
-  // over 200 directions per shell. Inside the box the error is the solver's (the cut-cell wall:
-  // first order at the wall, its equator speed second order: sphere_full_potential_test.cpp)
-  // plus the trilinear interpolation's (h²/8 |u''|: 1/8 · 16 · 0.5/r⁵ · h² ≈ 0.04 at r 1.5,
-  // h = R/4, 0.01 at R/8). Measured (Release):
-  //   shell      R/4       R/8      ratio
-  //   r 1.10     ...
-  //   r 1.5      ...
-  //   r 1.9      ...
-  //   outside    ...       (the far field: the measured moment's error, 0.2 % of 0.5/r³)
-  // Asserted: each shell's error falls between the grids (ratio > 2.5 at r ≥ 1.5: second
-  // order, reduced by the first-order wall; > 1.5 at r 1.1) and the R/8 figures below the
-  // bounds in the checks.
+  // over 200 directions per shell (every octant). Inside the box the error is the solver's (the
+  // cut-cell wall: first order at the wall, its equator speed second order:
+  // sphere_full_potential_test.cpp) plus the trilinear interpolation's, Σ_k h²/8 |u_kk|, with
+  // |u_kk| ≈ 6 R³/r⁵ on the dipole: 0.018 at r 1.5 and h = R/4, 0.0046 at R/8; it dominates.
+  // Across the box face (1e-9 m inside against 1e-9 m outside, faces x = ±2R, y = 2R, z = 2R):
+  // inside, the interpolation between the last node and the far-field ghost, outside the far
+  // field; their gap is that interpolation error (Σ h²/8 · 6/r⁵ ≈ 0.0045 at R/4, 2R) plus half
+  // the solver's departure from the dipole at the last node. Outside: the measured moment's
+  // error (0.4989 against 0.5 at R/8, sphere_full_potential_test.cpp) times 1/r³.
+  // Measured (Release):
+  //   R/h   r 1.1    r 1.5     r 1.9     outside   face jump
+  //    4    0.112    0.0143    0.0057    6.0e-4    4.6e-3
+  //    8    0.0255   0.0049    0.0016    1.5e-4    5.4e-4
+  //  ratio  4.4      2.9       3.6       4.1       8.4
+  // (r 1.1 is within a cell of the wall at R/4: the cut cells' one-sided, first-order values.)
+  // Asserted: every ratio > 2.5 (at least 1.3 in the observed order, the second order of the
+  // interpolation spoiled by the first-order wall) and the R/8 figures within 1.6× of those
+  // measured.
   const auto placement = aero::full_potential::solver_placement::for_flight(0.0, 0.0, Eigen::Vector3d::Zero());
   const std::vector<double> radii = {1.1, 1.5, 1.9};
   std::vector<int> levels = {4, 8};
@@ -154,14 +160,14 @@ TEST_CASE("fp flowfield: incompressible sphere against the exact dipole, inside,
               << "; jump across the box face " << jump[l] << "\n";
   }
   if (!coarse_under_sanitizers) {
-    CHECK(errors[0][0] / errors[1][0] > 1.5);
-    CHECK(errors[0][1] / errors[1][1] > 2.5);
-    CHECK(errors[0][2] / errors[1][2] > 2.5);
-    CHECK(errors[1][0] < 0.1);
-    CHECK(errors[1][1] < 0.02);
-    CHECK(errors[1][2] < 0.01);
-    CHECK(outside[1] < 0.002);
-    CHECK(jump[1] < 0.005);
+    for (std::size_t r = 0; r < radii.size(); ++r) CHECK(errors[0][r] / errors[1][r] > 2.5);
+    CHECK(outside[0] / outside[1] > 2.5);
+    CHECK(jump[0] / jump[1] > 2.5);
+    CHECK(errors[1][0] < 0.04);
+    CHECK(errors[1][1] < 0.008);
+    CHECK(errors[1][2] < 0.0026);
+    CHECK(outside[1] < 2.4e-4);
+    CHECK(jump[1] < 9e-4);
   }
 }
 

@@ -13,7 +13,7 @@
 /// Frames. The solver's frame S: U∞ = 1 along +x_S (the air moves along +x_S), lengths in
 /// metres. Its placement in A (x forward, y starboard, z down): p_A = origin_A + R p_S, the
 /// columns of R the S axes in A. The air moves along u∞_A = −V∞ (cα cβ, sβ, sα cβ), so
-/// R e_x = u∞_A/V∞ (aft at α = β = 0; checked to 1e-9 when α, β are given). `for_flight(α, β,
+/// R e_x = u∞_A/V∞ (aft at α = β = 0; `freestream_A()` returns V∞ R e_x). `for_flight(α, β,
 /// origin)` takes R = C_AW(α, β) diag(−1, 1, −1) (aircraft_axes.hpp): x_S = −x_W (downstream),
 /// y_S = y_W (starboard), z_S = −z_W (up), a proper rotation, so the aircraft's plane y_A = 0 is
 /// the solver's y_S = 0 at β = 0 (its `symmetry_y` mirror plane) and incidence is the bodies
@@ -42,8 +42,13 @@
 /// With symmetry planes a point on the far side is mirrored into the box and the velocity
 /// mirrored back.
 ///
-/// Errors measured on the sphere at M 0 against the exact dipole (tests/aero_full_potential/
-/// flowfield_test.cpp, figures in its comments).
+/// Errors, measured on the sphere at M 0 against the exact dipole (|u'|/U, max; tests/
+/// aero_full_potential/flowfield_test.cpp): at R/8, 0.026 within 0.1 R of the wall, 0.0049 at
+/// 1.5 R (the interpolation's h²/8 |u''| dominates), 0.0016 at 1.9 R, 1.5e-4 outside the box, a
+/// jump of 5.4e-4 across the box face; each about 3-8× smaller than at R/4 (second order, the
+/// wall's first order near it). Cost: about 55 ns a point on one core (a trilinear lookup;
+/// benchmarks/aero_full_potential_flowfield_bench.cpp), against 10 µs for the panel flowfield
+/// of the same sphere (1,152 panels).
 ///
 /// For the case-file wiring (not built here): a `"flowfield": {"type": "full_potential"}` key
 /// with the box (extent, spacing, stretch Mach), the bodies of the aircraft placed in S
