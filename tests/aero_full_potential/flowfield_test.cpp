@@ -353,7 +353,8 @@ TEST_CASE("fp flowfield: a grid over it, and slender_body_aero in it, give a sto
   // store, 3.02 m, d 0.508 m) with its CG 1.6 m below the centre (0.35 m between the store's
   // top and the sphere). Two independent fields of the same sphere:
   //  - full potential, R/8 (R/4 under the sanitizers), quarter box 2.5 R;
-  //  - the panel method (linear potential with Göthert's rule, 24 × 48 panels).
+  //  - the panel method (linear potential with Göthert's rule, 24 × 48 panels; 12 × 24 under
+  //    the sanitizers).
   // The interference loads ΔC = C(in the field) − C(uniform flow) of slender_body_aero.
   // Expected difference: the discretisations' (both fields near-incompressible at M 0.02) plus
   // the full potential's nonlinearity, which the linear method lacks: O(M²). Measured (Release):
@@ -365,7 +366,8 @@ TEST_CASE("fp flowfield: a grid over it, and slender_body_aero in it, give a sto
   // O(M²) nonlinearity, ≈ 0.6 M² of the loads here. (Check of the linear part: the Göthert
   // sphere, a prolate spheroid of a/b = 1/β, has the far-field u' (0.5 + 0.4 M²)/r³ to O(M²),
   // the panel field's 1.071× at M 0.3 below the sphere; the FP gives 1.111×.)
-  // Asserted: at M 0.02 within 1.5 %; at M 0.3 within 8 % (1.5 % + 0.7 M²); the excess
+  // Asserted: at M 0.02 within 1.5 %; at M 0.3 within 7.8 % (1.5 % + 0.7 M²; under the
+  // sanitizers 4 % + 0.7 M²: the coarse panels' own error is 2.6 %); the excess
   // ratio between M 0.3 and 0.15 in [3, 5.5] (M² scaling); the lateral loads zero (FP: to
   // round-off, the mirrored field; the panel: 1.0e-3 to 1.2e-3 measured, below 3e-3).
   // The grid: store_path_box with 0.1 m nodes over the FP field, against the FP field.
@@ -382,9 +384,10 @@ TEST_CASE("fp flowfield: a grid over it, and slender_body_aero in it, give a sto
     using aero::full_potential::full_potential_flowfield;
     const full_potential_flowfield fp(
         *s.solver, s.diagnostics, aero::full_potential::solver_placement::for_flight(0.0, 0.0, Eigen::Vector3d::Zero()), V);
-    const auto profile = aero::panel::spheroid_profile(R, R, 24);  // stations from the nose (R, 0, 0), aft
+    const int rings = full_or_coarse(24, 12);
+    const auto profile = aero::panel::spheroid_profile(R, R, rings);  // stations from the nose (R, 0, 0), aft
     const auto mesh = aero::panel::mesh_revolution("sphere", aero::panel::component_role::fuselage, profile.station,
-                                                   profile.radius, 48, Eigen::Vector3d(R, 0.0, 0.0),
+                                                   profile.radius, 2 * rings, Eigen::Vector3d(R, 0.0, 0.0),
                                                    Eigen::Vector3d(-1.0, 0.0, 0.0));
     const aero::panel::panel_flowfield panel(std::make_shared<const aero::panel::panel_method>(mesh, mach), V, 0.0);
 
@@ -409,8 +412,9 @@ TEST_CASE("fp flowfield: a grid over it, and slender_body_aero in it, give a sto
               << with_panel.Cm << "; FP/panel - 1: " << 100 * cn_ratio.back() << " %, " << 100 * cm_ratio.back() << " %\n";
     CHECK(with_panel.CN > 0.5);  // the sphere's speed-up over the store's top: a strong suction
     CHECK(with_panel.Cm < -0.5);
-    CHECK(std::abs(cn_ratio.back()) < 0.015 + 0.7 * mach * mach);
-    CHECK(std::abs(cm_ratio.back()) < 0.015 + 0.7 * mach * mach);
+    const double discretisation = full_or_coarse(0.015, 0.04);  // coarse panels: +2.6 %, +2.3 % at M 0.02
+    CHECK(std::abs(cn_ratio.back()) < discretisation + 0.7 * mach * mach);
+    CHECK(std::abs(cm_ratio.back()) < discretisation + 0.7 * mach * mach);
     CHECK(std::abs(with_fp.CY) + std::abs(with_fp.Cn) + std::abs(with_fp.Cl) < 1e-12);
     CHECK(std::abs(with_panel.CY) + std::abs(with_panel.Cn) + std::abs(with_panel.Cl) < 3e-3);
     if (mach != 0.3) continue;

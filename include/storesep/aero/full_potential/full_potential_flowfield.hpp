@@ -24,9 +24,10 @@
 /// continuous, piecewise-trilinear field, first order in the gradient at worst), extended by
 /// one ghost layer beyond each box face. Node velocities:
 ///  - a fluid cell (uncut or cut, its own unknown): central differences of Φ across its two
-///    neighbours per axis, one-sided where one of them has no value (second order in uncut
-///    cells away from the wall, first order next to it: a cut cell's Φ is the value at its
-///    centre, continued through the wall, as the solver's face gradients treat it);
+///    neighbours per axis, one-sided where one of them has no value or the face to it is
+///    closed (aperture 0: never across a wall, e.g. to a thin body's other side); second order
+///    in uncut cells away from the wall, first order next to it (a cut cell's Φ is the value at
+///    its centre, continued through the wall, as the solver's face gradients treat it);
 ///  - a ghost node beyond a box face: Φ there and its velocity from the far field (the dipole,
 ///    far_field.hpp: the box's Dirichlet data), so the last cells' central differences use it;
 ///    beyond a symmetry face, the mirror image of the node inside;

@@ -88,9 +88,13 @@ STORESEP_DECL full_potential_flowfield::full_potential_flowfield(const field_sol
         bool complete = true;
         for (int a = 0; a < 3; ++a) {
           const std::size_t lo = p - stride[static_cast<std::size_t>(a)], hi = p + stride[static_cast<std::size_t>(a)];
-          if (valued[lo] && valued[hi]) v[a] = (phi[hi] - phi[lo]) / (2.0 * h[a]);
-          else if (valued[hi]) v[a] = (phi[hi] - phi[p]) / h[a];
-          else if (valued[lo]) v[a] = (phi[p] - phi[lo]) / h[a];
+          // A neighbour counts through an open face only (as the solver couples them): never
+          // across a closed wall, e.g. a thin body's other side.
+          const bool use_lo = valued[lo] && cells.aperture(a, i, j, k) > 0.0;
+          const bool use_hi = valued[hi] && cells.aperture(a, i + (a == 0), j + (a == 1), k + (a == 2)) > 0.0;
+          if (use_lo && use_hi) v[a] = (phi[hi] - phi[lo]) / (2.0 * h[a]);
+          else if (use_hi) v[a] = (phi[hi] - phi[p]) / h[a];
+          else if (use_lo) v[a] = (phi[p] - phi[lo]) / h[a];
           else complete = false;
         }
         if (!complete) continue;  // no neighbour along an axis: extended like a solid cell
