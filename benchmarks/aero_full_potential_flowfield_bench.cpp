@@ -9,6 +9,9 @@
 //   BM_PanelSphereFlowfieldPoint, BM_PanelSphereFlowfieldBatch   the same with the panel field
 //   BM_FullPotentialFlowfieldBuild      solve + copy into the flowfield (the set-up)
 // Items are points: items_per_second is points per second.
+// Measured (2-core build machine, shared, Release, fpflow helper): FP 53 ns a point, a batch of
+// 4,096 in 233 µs (1 thread) and 176 µs (2); the panel field 9.9 µs a point, 5.1 ms a batch (its
+// own threads: all cores); the FP set-up (cut cells, solve, copy) 184 ms.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
