@@ -42,21 +42,59 @@
 ///    of Φ on the cell's neighbours (3 × 3 × 3, or 5 × 5 × 5 when fewer than 14 are fluid),
 ///    quadratic, with the wall condition ∂Φ/∂n = 0 built in (the gradient at the wall point is
 ///    tangent by construction). Cp isentropic.
-/// Not built here (next parts): lifting bodies and the wake jump, the panel coupling (cut cells
+/// Wake and Kutta (issue 11 stage 2, part 3: `settings.wake`, wake_sheet.hpp, implicit_wing.hpp;
+/// tests/aero_full_potential/lifting_wing_test.cpp):
+///  - Stencil: the flat sheet lies on the node plane z = z_w (a half box, mirror plane y = 0).
+///    Each z face of that plane in span column j (cell centre y_j < tip) that reaches aft of the
+///    trailing edge x_te(y_j) carries the unknown jump Γ_j = Φ_upper − Φ_lower: its gradient is
+///    (Φ_hi − Φ_lo − Γ_j)/d (the 2-D prototype's s_f Γ). A face holding the trailing edge counts
+///    whole, since its part ahead of the edge is inside the wing. No other face crosses the sheet;
+///    Γ = 0 beyond the tip (the tip vortex sits on the last column's edge).
+///  - Kutta, Morino's form per column: Γ_j = Φ_u − Φ_l of the cells above and below z_w in the
+///    last chord column (the last whose z face lies wholly ahead of the trailing edge);
+///    `kutta_extrapolated` takes that difference linearly to x_te from the last two columns.
+///  - Solve: the frozen-ρ operator L stays symmetric (CG as before); the few Γ are eliminated by
+///    a Schur complement. With B = ∂R/∂Γ and C the Kutta rows, one Picard step is
+///    y = L⁻¹R, S δΓ = C y − K, δΦ = y + W δΓ, where W = L⁻¹B (one CG solve per column) and
+///    S = I − C W (dense LU) are computed at the first iteration of solve() and kept (ρ moves by
+///    O(M²) afterwards, like the kept preconditioner). Measured: AR 5 at M 0.3, c/8, 20 columns:
+///    15 Picard iterations to the 1e-8 drop (the closed sphere needs 8 at M 0.25; the lagged far
+///    field and dipole set the rate: 12 at M 0), 23 at M 0.5; the 20 column solves cost about as
+///    much CG as the 15 Picard steps. Converged when the mass residual meets `residual_drop` and
+///    every |Γ_j − (Φ_u − Φ_l)| ≤ 1e3 residual_drop h.
+///  - Far field: the box faces add the wake's horseshoes (far_field.hpp `wake_far_field`: each
+///    column's doublet strip from its quarter chord to +∞, mirrored, the PG potential in
+///    stretched coordinates, Γ lagged one Picard step like the dipole); the dipole moment is
+///    measured from Φ less that potential. Measured: C_L changes by −0.009 % when the box grows
+///    1.5× in y and z (AR 5, c/8; the brief's P2 target is 0.5 %).
+///  - Loads: C_L = 2 ∫Γ dy / (U∞ S) (circulation_integral) and the pressure force Σ Cp W
+///    (pressure_force). The surface fit of a lifting body keeps only neighbours on the wall's own
+///    side of the chord line (their potentials differ by the bound circulation across a thin
+///    section), and takes the tangent plane from the cell's wall vector within half a cell of the
+///    trailing edge (the projected point sits on the edge). The two lifts agree within 5–9 % at
+///    c/8–c/12 (AR 5); the pressure drag is not usable (0.01–0.05 at zero lift: the nose cells).
+///  - Weaker than asked: the lift is first order in h (14 % below the lattice at c/8, 7.7 % at
+///    c/12 on AR 5; 24 % on the swept tapered wing at c_r/8, whose tip has 4 cells); the ONERA
+///    M6 at M 0.8395 is out of Picard's reach (diverges above M ≈ 0.8: Newton is the next part);
+///    merged slivers are refused with a wake; the sheet is flat (no relaxation).
+/// Not built here (next parts): the panel coupling (cut cells
 /// taking the surface potential from the panels), the exact far field from the integral
 /// representation, parallel residuals (core/parallel_for.hpp: the face loops are independent).
 
 #include <Eigen/Core>
 #include <Eigen/IterativeLinearSolvers>
+#include <Eigen/LU>
 #include <Eigen/Sparse>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "storesep/aero/full_potential/cut_cells.hpp"
 #include "storesep/aero/full_potential/far_field.hpp"
 #include "storesep/aero/full_potential/isentropic_density.hpp"
+#include "storesep/aero/full_potential/wake_sheet.hpp"
 #include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
 
@@ -72,6 +110,11 @@ struct field_solver_settings {
   double linear_tolerance = 1e-3;   ///< η of each conjugate-gradient solve (relative)
   int max_linear_iterations = 2000;
   bool dipole_far_field = true;     ///< false: the freestream alone on the box faces
+  /// A lifting body's flat wake (absent: a closed, non-lifting body, Γ ≡ 0).
+  std::optional<wake_sheet> wake;
+  /// Kutta from the potentials' difference extrapolated linearly to the trailing edge from the
+  /// last two chord columns, instead of the last column's difference.
+  bool kutta_extrapolated = false;
 
   void validate(const std::string& path) const {
     require(mach >= 0.0 && mach < 1.0, path + ".mach", mach, "in [0, 1) (a subsonic freestream)");
@@ -83,6 +126,7 @@ struct field_solver_settings {
     require(moment_tolerance >= 0.0, path + ".moment_tolerance", moment_tolerance, ">= 0");
     require(linear_tolerance > 0.0 && linear_tolerance < 1.0, path + ".linear_tolerance", linear_tolerance, "in (0, 1)");
     require(max_linear_iterations >= 1, path + ".max_linear_iterations", max_linear_iterations, ">= 1");
+    if (wake) wake->validate(path + ".wake");
   }
 };
 
@@ -100,6 +144,7 @@ struct field_diagnostics {
   int supersonic_cells = 0;      ///< cells with local Mach > 1 (all cells)
   double max_surface_mach = 0.0; ///< over the cut cells' wall velocities
   Eigen::Vector3d dipole = Eigen::Vector3d::Zero();  ///< the far field's moment (stretched) [m³]
+  double kutta_residual = 0.0;   ///< max |Γ − (Φ_u − Φ_l)| over the span columns [m] (lifting)
 };
 
 /// The flow at one cut cell's wall point.
@@ -140,6 +185,17 @@ class field_solver {
   /// Cell-centred velocity of active cell a (freestream units).
   Eigen::Vector3d velocity(int a) const { return velocity_[static_cast<std::size_t>(a)]; }
 
+  /// Lifting bodies: the wake jump Γ of each spanwise cell column [m] (freestream units: U∞ = 1),
+  /// at the columns' centres y (circulation_stations), each a cell wide (column_width).
+  const std::vector<double>& circulation() const { return gamma_; }
+  const std::vector<double>& circulation_stations() const { return column_y_; }
+  double column_width() const { return cells_.grid().spacing().y(); }
+  /// ∫ Γ dy over the half span [m²]: C_L = 2 ∫Γ dy / (U∞ S_half) (Kutta–Joukowski).
+  STORESEP_DECL double circulation_integral() const;
+  /// The pressure force Σ Cp W over the walls, divided by q∞ [m²] (z: lift, x: drag in the
+  /// solver's frame; a half body's symmetry-plane section carries none).
+  STORESEP_DECL Eigen::Vector3d pressure_force() const;
+
  private:
   struct face {
     int lo = -1, hi = -1;   ///< active cells; −1: the box face (Dirichlet)
@@ -160,6 +216,13 @@ class field_solver {
   STORESEP_DECL Eigen::Vector3d measured_moment() const;
   STORESEP_DECL int conjugate_gradient(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
   STORESEP_DECL double boundary_value(const face& f) const;
+  STORESEP_DECL void setup_wake();
+  STORESEP_DECL double wake_potential(const Eigen::Vector3d& p) const;
+  STORESEP_DECL void kutta_residuals();
+  STORESEP_DECL double kutta_jump(const Eigen::VectorXd& x, std::size_t column) const;
+  STORESEP_DECL void factor_jump_response();
+  STORESEP_DECL bool at_trailing_edge(const cell_wall& wall) const;
+  STORESEP_DECL bool same_side(const Eigen::Vector3d& wall, const Eigen::Vector3d& p) const;
 
   const cut_cells& cells_;
   field_solver_settings s_;
@@ -177,6 +240,18 @@ class field_solver {
   std::vector<Eigen::Vector3d> velocity_;
   double reference_residual_ = 1.0;
   int linear_iterations_ = 0;
+  // Lifting bodies (empty without a wake).
+  struct kutta_cells {
+    int upper = -1, lower = -1, upper2 = -1, lower2 = -1;  ///< the last chord column, and the one before
+    double weight = 1.5;  ///< the extrapolation's: 1 + (x_te − x_last)/h_x
+  };
+  std::vector<int> face_jump_;           ///< per face: its span column if the sheet crosses it, else −1
+  std::vector<double> gamma_, column_y_, kutta_;
+  std::vector<kutta_cells> kutta_cells_;
+  wake_far_field wake_far_;
+  Eigen::MatrixXd jump_response_;        ///< L⁻¹ B: the field's response to a unit jump per column
+  Eigen::MatrixXd schur_;                ///< I − C L⁻¹ B (LU-factored below)
+  Eigen::PartialPivLU<Eigen::MatrixXd> schur_lu_;
 };
 
 }  // namespace storesep::aero::full_potential

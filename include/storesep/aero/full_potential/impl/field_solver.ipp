@@ -136,6 +136,7 @@ STORESEP_DECL field_solver::field_solver(const cut_cells& cells, const field_sol
   far_.centre = cells_.body().centre();
   if (g.symmetry(1)) far_.centre.y() = 0.0;
   if (g.symmetry(2)) far_.centre.z() = 0.0;
+  if (s_.wake) setup_wake();
   // The freestream start and the reference residual (the flux the body blocks, at M 0).
   phi_.resize(na);
   for (int a = 0; a < na; ++a) {
@@ -147,6 +148,103 @@ STORESEP_DECL field_solver::field_solver(const cut_cells& cells, const field_sol
   require(reference_residual_ > 0.0, "field_solver.cells", 0, "a body that blocks the flow (no cut cells found)");
   gas_.mach = s_.mach;
   far_.beta = std::sqrt(1.0 - s_.mach * s_.mach);
+  wake_far_.beta = far_.beta;
+}
+
+STORESEP_DECL void field_solver::setup_wake() {
+  const wake_sheet& w = *s_.wake;
+  const box_grid& g = cells_.grid();
+  const Eigen::Vector3d h = g.spacing();
+  require(g.symmetry(1) && !g.symmetry(2), "grid.symmetry_y", g.symmetry(1),
+          "a half box for a lifting wing (symmetry_y, the plane y = 0; no symmetry_z)");
+  const double kz = (w.z - g.lower().z()) / h.z();
+  const int kw = static_cast<int>(std::lround(kz));
+  require(std::abs(kz - kw) < 1e-9 && kw >= 2 && kw <= g.count(2) - 2, "field_solver.wake.z", w.z,
+          "a node plane of the grid (lower.z + k h) with two cells or more on either side");
+  require(cells_.merged_count() == 0, "cut_cells.volume_floor", cells_.merged_count(),
+          "0 merged slivers with a wake (a merged control volume could straddle the sheet)");
+  for (int j = 0; j < g.count(1); ++j) {
+    const double y = g.centre(0, j, 0).y();
+    if (y >= w.tip) break;
+    column_y_.push_back(y);
+  }
+  require(!column_y_.empty(), "field_solver.wake.tip", w.tip, "at least one cell column inside the span");
+  const std::size_t nc = column_y_.size();
+  gamma_.assign(nc, 0.0);
+  kutta_.assign(nc, 0.0);
+  // The sheet's faces: the z faces of node plane kw inside the span that reach aft of the
+  // trailing edge (the part of the face ahead of it is inside the wing, so the open aperture of
+  // a face holding the trailing edge is all aft of it: the sheet crosses the whole of it).
+  face_jump_.assign(faces_.size(), -1);
+  const double z_plane = g.node(0, 0, kw).z();
+  for (std::size_t q = 0; q < faces_.size(); ++q) {
+    const face& f = faces_[q];
+    if (f.dir != 2 || f.lo < 0 || f.hi < 0 || std::abs(f.centre.z() - z_plane) > 1e-6 * h.z()) continue;
+    const int j = static_cast<int>(std::floor((f.centre.y() - g.lower().y()) / h.y()));
+    if (j < static_cast<int>(nc) && f.centre.x() + 0.5 * h.x() > w.trailing_edge(column_y_[static_cast<std::size_t>(j)]))
+      face_jump_[q] = j;
+  }
+  // Kutta (Morino): the cells above and below the sheet's plane in the last chord column (the
+  // last whose z face lies wholly ahead of the trailing edge), and the one before; the
+  // extrapolation weight takes the potentials' difference linearly to x_te.
+  for (std::size_t j = 0; j < nc; ++j) {
+    const double xte = w.trailing_edge(column_y_[j]);
+    int iw = 0;
+    while (iw < g.count(0) && g.centre(iw, static_cast<int>(j), kw).x() + 0.5 * h.x() <= xte) ++iw;
+    require(iw >= 2 && iw < g.count(0), "grid.upper.x", g.upper().x(), "a box reaching aft of the trailing edge");
+    auto at = [&](int i, int k) { return active_[static_cast<std::size_t>(g.index(i, static_cast<int>(j), k))]; };
+    kutta_cells k{at(iw - 1, kw), at(iw - 1, kw - 1), at(iw - 2, kw), at(iw - 2, kw - 1),
+                  1.0 + (xte - g.centre(iw - 1, static_cast<int>(j), kw).x()) / h.x()};
+    require(k.upper >= 0 && k.lower >= 0 && (!s_.kutta_extrapolated || (k.upper2 >= 0 && k.lower2 >= 0)), "grid.spacing",
+            g.settings().spacing, "fluid cells above and below the trailing edge (a finer grid or a thinner trailing edge)");
+    kutta_cells_.push_back(k);
+    const wake_station st = w.at(column_y_[j]);
+    wake_far_.strips.push_back({column_y_[j] - 0.5 * h.y(), column_y_[j] + 0.5 * h.y(),
+                                st.x_leading + 0.25 * (st.x_trailing - st.x_leading)});
+  }
+  wake_far_.z = w.z;
+  wake_far_.mirrored = true;
+}
+
+STORESEP_DECL double field_solver::wake_potential(const Eigen::Vector3d& p) const {
+  return wake_far_.potential(p, gamma_);
+}
+
+STORESEP_DECL void field_solver::kutta_residuals() {
+  for (std::size_t j = 0; j < gamma_.size(); ++j) {
+    const kutta_cells& k = kutta_cells_[j];
+    const double w = s_.kutta_extrapolated ? k.weight : 1.0;
+    double jump = w * (phi_[k.upper] - phi_[k.lower]);
+    if (s_.kutta_extrapolated) jump += (1.0 - w) * (phi_[k.upper2] - phi_[k.lower2]);
+    kutta_[j] = gamma_[j] - jump;
+  }
+}
+
+STORESEP_DECL bool field_solver::same_side(const Eigen::Vector3d& wall, const Eigen::Vector3d& p) const {
+  const wake_sheet& w = *s_.wake;
+  const wake_station st = w.at(p.y());
+  if (p.x() < st.x_leading) return true;  // ahead of the nose: one potential round it
+  return (wall.z() >= w.chord_height(wall.x(), wall.y())) == (p.z() >= w.chord_height(p.x(), p.y()));
+}
+
+STORESEP_DECL bool field_solver::at_trailing_edge(const cell_wall& wall) const {
+  if (gamma_.empty() || wall.vector.norm() == 0.0) return false;
+  const Eigen::Vector3d h = cells_.grid().spacing();
+  const wake_sheet& w = *s_.wake;
+  return std::abs(wall.point.x() - w.trailing_edge(wall.point.y())) < 0.5 * h.x() && std::abs(wall.point.z() - w.z) < 0.5 * h.z() &&
+         std::abs(wall.point.y()) < w.tip;
+}
+
+STORESEP_DECL double field_solver::circulation_integral() const {
+  double sum = 0.0;
+  for (double g : gamma_) sum += g;
+  return sum * column_width();
+}
+
+STORESEP_DECL Eigen::Vector3d field_solver::pressure_force() const {
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  for (const auto& p : surface()) f += p.pressure_coefficient * p.wall;
+  return f;
 }
 
 STORESEP_DECL void field_solver::set_conditions(double mach, density_bias bias) {
@@ -155,10 +253,12 @@ STORESEP_DECL void field_solver::set_conditions(double mach, density_bias bias) 
   s_.validate("field_solver");
   gas_.mach = mach;
   far_.beta = std::sqrt(1.0 - mach * mach);
+  wake_far_.beta = far_.beta;
 }
 
 STORESEP_DECL double field_solver::boundary_value(const face& f) const {
-  return s_.dipole_far_field ? far_.potential(f.centre) : f.centre.x();
+  const double v = s_.dipole_far_field ? far_.potential(f.centre) : f.centre.x();
+  return gamma_.empty() ? v : v + wake_potential(f.centre);
 }
 
 STORESEP_DECL void field_solver::evaluate() {
@@ -168,7 +268,11 @@ STORESEP_DECL void field_solver::evaluate() {
     const face& f = faces_[q];
     const double lo = f.lo >= 0 ? phi_[f.lo] : boundary_value(f);
     const double hi = f.hi >= 0 ? phi_[f.hi] : boundary_value(f);
-    gradient_[q] = (hi - lo) / f.distance;
+    if (face_jump_.empty() || face_jump_[q] < 0) {
+      gradient_[q] = (hi - lo) / f.distance;
+    } else {  // across the wake sheet: the jump Γ of its column (upper − lower) taken out
+      gradient_[q] = (hi - lo - gamma_[static_cast<std::size_t>(face_jump_[q])]) / f.distance;
+    }
   }
   velocity_.assign(static_cast<std::size_t>(na), Eigen::Vector3d::Zero());
   mach2_.assign(static_cast<std::size_t>(na), 0.0);
@@ -217,6 +321,7 @@ STORESEP_DECL void field_solver::evaluate() {
     if (f.lo >= 0) residual_[f.lo] += flux;
     if (f.hi >= 0) residual_[f.hi] -= flux;
   }
+  if (!gamma_.empty()) kutta_residuals();
 }
 
 STORESEP_DECL void field_solver::assemble() {
@@ -235,9 +340,19 @@ STORESEP_DECL Eigen::Vector3d field_solver::measured_moment() const {
   const double beta = far_.beta;
   const Eigen::Vector3d h = cells_.grid().spacing();
   Eigen::Vector3d m = Eigen::Vector3d::Zero();
+  const box_grid& g = cells_.grid();
+  auto centre = [&](int a) {
+    const auto [i, j, k] = g.ijk(cell_of_[static_cast<std::size_t>(a)]);
+    return g.centre(i, j, k);
+  };
   for (const auto& gf : green_) {
-    const double phi = 0.5 * (phi_[gf.lo] + phi_[gf.hi]) - gf.centre.x();  // perturbation
-    double dphi = (phi_[gf.hi] - phi_[gf.lo]) / h[gf.dir] - (gf.dir == 0 ? 1.0 : 0.0);
+    double phi_lo = phi_[gf.lo], phi_hi = phi_[gf.hi];
+    if (!gamma_.empty()) {  // a lifting body: the moment of what the wake's far field leaves
+      phi_lo -= wake_potential(centre(gf.lo));
+      phi_hi -= wake_potential(centre(gf.hi));
+    }
+    const double phi = 0.5 * (phi_lo + phi_hi) - gf.centre.x();  // perturbation
+    double dphi = (phi_hi - phi_lo) / h[gf.dir] - (gf.dir == 0 ? 1.0 : 0.0);
     if (gf.dir == 0) dphi *= beta;                               // ∂/∂ξ = β ∂/∂x
     const double area = gf.dir == 0 ? gf.area : gf.area / beta;  // dS' in stretched coordinates
     const Eigen::Vector3d r = far_.stretched_offset(gf.centre);
@@ -271,21 +386,73 @@ STORESEP_DECL int field_solver::conjugate_gradient(const Eigen::VectorXd& b, Eig
   return s_.max_linear_iterations;
 }
 
+STORESEP_DECL double field_solver::kutta_jump(const Eigen::VectorXd& x, std::size_t j) const {
+  const kutta_cells& k = kutta_cells_[j];
+  const double w = s_.kutta_extrapolated ? k.weight : 1.0;
+  double jump = w * (x[k.upper] - x[k.lower]);
+  if (s_.kutta_extrapolated) jump += (1.0 - w) * (x[k.upper2] - x[k.lower2]);
+  return jump;
+}
+
+// The field's response to a unit jump of each column, W_j = L⁻¹ B_j (B_j = ∂R/∂Γ_j: −k on the
+// lower cell, +k on the upper one of each of its sheet faces), and the Schur complement
+// S = I − C W of the Kutta rows, computed with the first iteration's density and kept.
+STORESEP_DECL void field_solver::factor_jump_response() {
+  const auto nc = static_cast<Eigen::Index>(gamma_.size());
+  const Eigen::Index na = unknowns();
+  std::vector<Eigen::VectorXd> b(static_cast<std::size_t>(nc), Eigen::VectorXd::Zero(na));
+  for (std::size_t q = 0; q < faces_.size(); ++q) {
+    if (face_jump_[q] < 0) continue;
+    const face& f = faces_[q];
+    const double k = rho_biased_[q] * f.area / f.distance;
+    auto& v = b[static_cast<std::size_t>(face_jump_[q])];
+    v[f.lo] -= k;
+    v[f.hi] += k;
+  }
+  jump_response_.resize(na, nc);
+  Eigen::VectorXd x;
+  for (Eigen::Index j = 0; j < nc; ++j) {
+    linear_iterations_ += conjugate_gradient(b[static_cast<std::size_t>(j)], x);
+    jump_response_.col(j) = x;
+  }
+  schur_ = Eigen::MatrixXd::Identity(nc, nc);
+  for (Eigen::Index m = 0; m < nc; ++m) {
+    const Eigen::VectorXd col = jump_response_.col(m);
+    for (Eigen::Index j = 0; j < nc; ++j) schur_(j, m) -= kutta_jump(col, static_cast<std::size_t>(j));
+  }
+  schur_lu_.compute(schur_);
+}
+
 STORESEP_DECL field_diagnostics field_solver::solve() {
   field_diagnostics out;
   if (s_.dipole_far_field) far_.moment = measured_moment();
   evaluate();
   double norm = residual_.norm();
   Eigen::VectorXd step;
+  const double kutta_tolerance = 1e3 * s_.residual_drop * cells_.grid().spacing().maxCoeff();
+  auto kutta_converged = [&] {
+    for (double k : kutta_)
+      if (!(std::abs(k) <= kutta_tolerance)) return false;
+    return true;
+  };
   for (int it = 0; it < s_.max_iterations && std::isfinite(norm); ++it) {
-    if (norm <= s_.residual_drop * reference_residual_) { out.converged = true; break; }
+    if (norm <= s_.residual_drop * reference_residual_ && kutta_converged()) { out.converged = true; break; }
     assemble();
     if (it == 0) {
       preconditioner_.compute(operator_);
       require(preconditioner_.info() == Eigen::Success, "field_solver", "incomplete Cholesky failed",
               "a positive definite frozen-density operator");
+      if (!gamma_.empty()) factor_jump_response();
     }
     linear_iterations_ += conjugate_gradient(residual_, step);
+    if (!gamma_.empty()) {  // the Γ step from the Schur complement: S δΓ = C δΦ₀ − K
+      const auto nc = static_cast<Eigen::Index>(gamma_.size());
+      Eigen::VectorXd rhs(nc);
+      for (Eigen::Index j = 0; j < nc; ++j) rhs[j] = kutta_jump(step, static_cast<std::size_t>(j)) - kutta_[static_cast<std::size_t>(j)];
+      const Eigen::VectorXd dg = schur_lu_.solve(rhs);
+      step.noalias() += jump_response_ * dg;
+      for (Eigen::Index j = 0; j < nc; ++j) gamma_[static_cast<std::size_t>(j)] += dg[j];
+    }
     phi_ += step;
     const Eigen::Vector3d previous = far_.moment;
     if (s_.dipole_far_field) far_.moment = measured_moment();
@@ -297,7 +464,8 @@ STORESEP_DECL field_diagnostics field_solver::solve() {
       break;
     }
   }
-  if (!out.converged && norm <= s_.residual_drop * reference_residual_) out.converged = true;
+  if (!out.converged && norm <= s_.residual_drop * reference_residual_ && kutta_converged()) out.converged = true;
+  for (double k : kutta_) out.kutta_residual = std::max(out.kutta_residual, std::abs(k));
   out.linear_iterations = linear_iterations_;
   out.residual_drop = norm / reference_residual_;
   out.dipole = far_.moment;
@@ -321,7 +489,10 @@ STORESEP_DECL std::vector<surface_sample> field_solver::surface() const {
   std::vector<double> values;
   for (const auto& wall : cells_.walls()) {
     const auto [ci, cj, ck] = g.ijk(wall.cell);
-    const Eigen::Vector3d n = wall.normal;
+    // A lifting section's sharp trailing edge: the projected point sits on the edge (within a
+    // cell of it), where the body's normal is ill-defined; the tangent plane there is the cell's
+    // own wall (−W).
+    const Eigen::Vector3d n = at_trailing_edge(wall) ? Eigen::Vector3d(-wall.vector.normalized()) : wall.normal;
     int axis = 0;
     n.cwiseAbs().minCoeff(&axis);
     const Eigen::Vector3d t1 = n.cross(Eigen::Vector3d::Unit(axis)).normalized(), t2 = n.cross(t1);
@@ -340,6 +511,7 @@ STORESEP_DECL std::vector<surface_sample> field_solver::surface() const {
             Eigen::Vector3d p = g.centre(i, j, k);
             p.y() *= sy;
             p.z() *= sz;
+            if (!gamma_.empty() && !same_side(wall.point, p)) continue;  // across a lifting section
             points.push_back(p);
             values.push_back(phi_[a]);
           }
@@ -359,6 +531,9 @@ STORESEP_DECL std::vector<surface_sample> field_solver::surface() const {
     }
     Eigen::VectorXd c;
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+    // One-sided stencils at a lifting section's edges (the wing tip's trailing-edge corner) can
+    // be near-degenerate for the quadratic: judge its rank with a relative 1e-6 there.
+    if (!gamma_.empty()) qr.setThreshold(1e-6);
     if (rows >= 9 && qr.rank() == 9) {
       c = qr.solve(b);
     } else {  // too few neighbours for the quadratic: the linear fit
