@@ -151,11 +151,14 @@ TEST_CASE("fplift: rectangular wing AR 5, NACA 0012, M 0.3, alpha 2 deg: lift ag
   // first order in h (the Kutta cells sit a cell ahead of the trailing edge; the wall is first
   // order). Measured (this box, the root trailing edge on a node plane):
   //   h      C_L Γ    C_L p    gap to lattice   span shape   Picard   CG
-  //   c/6    0.1166   0.1102   18.7 %           0.0147       15       519
-  //   c/8    0.1231   0.1167   14.1 %           0.0044       15       770
-  //   c/12   0.1324   0.1213    7.7 %           0.0032       16       1343  ([fplift_slow])
-  // First order: extrapolated to h → 0 from c/8 and c/12, C_L ≈ 0.151, inside the thick wing's
-  // 0.15–0.16. Asserted (c/6 and c/8 here, to keep the default set cheap): the gap positive and
+  //   c/6    0.1166   0.1102   18.7 %           0.0147       12       517
+  //   c/8    0.1231   0.1167   14.1 %           0.0044       12       769
+  //   c/12   0.1324   0.1213    7.7 %           0.0032       13            ([fplift_slow])
+  //   c/16   0.1410   0.1221    1.6 %                        13            ([fplift_slow])
+  // Monotone, about +0.009 per level and not yet slowing down, so the limit is not pinned by
+  // these levels; the thick wing should end above the thin lattice. The pressure lift lags the
+  // circulation lift by 5–13 % (the cut-cell wall's first-order pressure, worst at c/16).
+  // Asserted (c/6 and c/8 here, to keep the default set cheap): the gap positive and
   // below 25 % at c/6 (20 % at c/8), shrinking with h; the
   // pressure lift within 10 % of the circulation lift (the cut-cell wall's first-order
   // pressure); the span load's shape (2Γ(y)/C_L) within 0.05 of the lattice's c c_l/C_L over
@@ -206,8 +209,9 @@ TEST_CASE("fplift: tapered swept wing (taper 0.5, 30 deg, AR 5.3) at M 0.3: lift
           "[aero_full_potential][fplift][coarse_under_sanitizers]") {
   // The same reference as the rectangular wing (lattice C_L(2°) 0.1429). The swept trailing
   // edge sits at a different offset from the cells in every column, and the tip chord has only
-  // 4 cells: measured at c_r/8, C_L 0.1090 (pressure 0.1128), 23.8 % below the lattice, 15
-  // Picard iterations; asserted below 25 % and the pressure lift within 15 %.
+  // 4 cells: measured at c_r/8, C_L 0.1090 (pressure 0.1128), 23.8 % below the lattice, 12
+  // Picard iterations; c_r/12 ([fplift_slow]): 0.1231 (0.1201), 13.8 %. Asserted at c_r/8:
+  // below 25 %, and the pressure lift within 15 %.
   wing_case c;
   c.tip = 0.5;
   c.semispan = 2.0;
@@ -232,7 +236,7 @@ TEST_CASE("fplift: lift ratio M 0.5 / M 0.3 on one grid against the lattice's Pr
   // potential also has the nonlinear thickness–lift interaction of a 12 % section, which raises
   // the lift above Prandtl–Glauert: on the 2-D NACA 0012 (subcritical_test.cpp, h = c/32) the
   // ratio M 0.5/M 0.3 is 1.1248 against PG's 1.1015, +2.1 %. Measured here at c/8: 1.0961
-  // (0.13111 / 0.11962), +3.4 % above the lattice, 23 Picard iterations at M 0.5 (max local
+  // (0.13111 / 0.11962), +3.4 % above the lattice, 19 Picard iterations at M 0.5 (max local
   // Mach 0.67). Asserted: above the lattice's ratio, by less than 5 %.
   wing_case c;
   c.cells_per_chord = lattice_level;
@@ -274,7 +278,7 @@ TEST_CASE("fplift: ONERA M6 planform (coarse) at M 0.5, alpha 3.06 deg converges
   // trailing edge). At the published M 0.8395 the Picard iteration of field_solver diverges (see
   // the [fplift_slow] case and field_solver.hpp): here M 0.5, where it converges, against the
   // lattice's 0.2013 of the same planform: measured at c_r/8 C_L 0.1523 (pressure 0.1422),
-  // 20 Picard iterations; asserted converged, and C_L between 0.6 and 1 of the lattice (the
+  // 18 Picard iterations; asserted converged, and C_L between 0.6 and 1 of the lattice (the
   // tip chord has 4.5 cells: the first-order gap of the swept wing above).
   wing_case c;
   c.root = 0.8059;
@@ -296,10 +300,11 @@ TEST_CASE("fplift: ONERA M6 planform (coarse) at M 0.5, alpha 3.06 deg converges
 
 TEST_CASE("fplift: ONERA M6 Mach continuation toward M 0.8395 (reports where Picard stops converging)",
           "[.slow][fplift_slow]") {
-  // Mach continuation 0.5 → 0.7 → 0.76 → 0.8 at c_r/8, bias (2, 0.90) above M 0.75. Measured
-  // (residual drop 1e-6, 80 iterations a stage): M 0.7 converges (26, 6 supersonic cells, max
-  // Mach 1.01), 0.76 converges (43, 37 cells, 1.12), 0.80 stalls at a 3e-5 drop (87 cells,
-  // 1.20), 0.82 stalls at 4e-3 and 0.8395 diverges: the lagged density of Picard drops the
+  // Mach continuation 0.5 → 0.7 → 0.76 at c_r/8, bias (2, 0.90) above M 0.75, residual drop
+  // 1e-6. Measured here: M 0.5 C_L 0.1523 (15 Picard), 0.7 0.1802 (30, 7 supersonic cells, max
+  // Mach 1.03), 0.76 0.1962 (62, 31 cells, 1.11). Beyond (a scratch driver, the same solver, 80
+  // iterations a stage): 0.80 stalls at a 3e-5 drop (87 cells, max Mach 1.20), 0.82 at 4e-3,
+  // and 0.8395 diverges: the lagged density of Picard drops the
   // hyperbolic part of the operator (the 2-D prototype's finding, field_solver.hpp). The
   // published inviscid C_L 0.27–0.32 at M 0.8395 is therefore not asserted (weaker than asked).
   wing_case c;

@@ -57,26 +57,28 @@
 ///    a Schur complement. With B = ∂R/∂Γ and C the Kutta rows, one Picard step is
 ///    y = L⁻¹R, S δΓ = C y − K, δΦ = y + W δΓ, where W = L⁻¹B (one CG solve per column) and
 ///    S = I − C W (dense LU) are computed at the first iteration of solve() and kept (ρ moves by
-///    O(M²) afterwards, like the kept preconditioner). Measured: AR 5 at M 0.3, c/8, 20 columns:
-///    15 Picard iterations to the 1e-8 drop (the closed sphere needs 8 at M 0.25; the lagged far
-///    field and dipole set the rate: 12 at M 0), 23 at M 0.5; the 20 column solves cost about as
-///    much CG as the 15 Picard steps. Converged when the mass residual meets `residual_drop` and
-///    every |Γ_j − (Φ_u − Φ_l)| ≤ 1e3 residual_drop h.
+///    O(M²) afterwards, like the kept preconditioner). B includes the box faces' Dirichlet
+///    values' dependence on Γ (the horseshoes below), so the step moves the far field with Γ
+///    (lagging it instead: 15 iterations against 12 at M 0.3, 12 against 8 at M 0). Measured:
+///    AR 5 at M 0.3, c/8, 20 columns: 12 Picard iterations to the 1e-8 drop (the closed sphere:
+///    8 at M 0.25), 8 at M 0 (the lagged dipole), 19 at M 0.5; the 20 column solves cost about
+///    twice the CG of the Picard steps. Converged when the mass residual meets `residual_drop`
+///    and every |Γ_j − (Φ_u − Φ_l)| ≤ 1e3 residual_drop h.
 ///  - Far field: the box faces add the wake's horseshoes (far_field.hpp `wake_far_field`: each
 ///    column's doublet strip from its quarter chord to +∞, mirrored, the PG potential in
-///    stretched coordinates, Γ lagged one Picard step like the dipole); the dipole moment is
-///    measured from Φ less that potential. Measured: C_L changes by −0.009 % when the box grows
+///    stretched coordinates); the dipole moment is measured from Φ less that potential. Measured: C_L changes by −0.009 % when the box grows
 ///    1.5× in y and z (AR 5, c/8; the brief's P2 target is 0.5 %).
 ///  - Loads: C_L = 2 ∫Γ dy / (U∞ S) (circulation_integral) and the pressure force Σ Cp W
 ///    (pressure_force). The surface fit of a lifting body keeps only neighbours on the wall's own
 ///    side of the chord line (their potentials differ by the bound circulation across a thin
 ///    section), and takes the tangent plane from the cell's wall vector within half a cell of the
-///    trailing edge (the projected point sits on the edge). The two lifts agree within 5–9 % at
-///    c/8–c/12 (AR 5); the pressure drag is not usable (0.01–0.05 at zero lift: the nose cells).
-///  - Weaker than asked: the lift is first order in h (14 % below the lattice at c/8, 7.7 % at
-///    c/12 on AR 5; 24 % on the swept tapered wing at c_r/8, whose tip has 4 cells); the ONERA
-///    M6 at M 0.8395 is out of Picard's reach (diverges above M ≈ 0.8: Newton is the next part);
-///    merged slivers are refused with a wake; the sheet is flat (no relaxation).
+///    trailing edge (the projected point sits on the edge). The two lifts agree within 5–13 % at
+///    c/8–c/16 (AR 5); the pressure drag is not usable (0.01–0.05 at zero lift: the nose cells).
+///  - Weaker than asked: the lift converges slowly in h (AR 5 at M 0.3 below the thin lattice by
+///    14 % at c/8, 7.7 % at c/12, 1.6 % at c/16, still rising; the swept tapered wing 24 % at
+///    c_r/8, 14 % at c_r/12); the ONERA M6 at M 0.8395 is out of Picard's reach (converges to
+///    M 0.76, stalls at 0.80, diverges at 0.84: Newton is the next part); merged slivers are
+///    refused with a wake; the sheet is flat (no relaxation).
 /// Not built here (next parts): the panel coupling (cut cells
 /// taking the surface potential from the panels), the exact far field from the integral
 /// representation, parallel residuals (core/parallel_for.hpp: the face loops are independent).

@@ -409,6 +409,16 @@ STORESEP_DECL void field_solver::factor_jump_response() {
     v[f.lo] -= k;
     v[f.hi] += k;
   }
+  // The box faces' Dirichlet values hold Σ Γ_j ω_j (the horseshoes): their part of B, so that the
+  // Γ step sees the far field it moves (without it the far field lags a step behind Γ).
+  for (std::size_t q = 0; q < faces_.size(); ++q) {
+    const face& f = faces_[q];
+    if (f.lo >= 0 && f.hi >= 0) continue;
+    const double k = rho_biased_[q] * f.area / f.distance;
+    const int cell = f.lo >= 0 ? f.lo : f.hi;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(nc); ++j)
+      b[j][cell] += k * wake_far_.unit_potential(wake_far_.strips[j], f.centre);
+  }
   jump_response_.resize(na, nc);
   Eigen::VectorXd x;
   for (Eigen::Index j = 0; j < nc; ++j) {
