@@ -235,11 +235,12 @@ TEST_CASE("fplift: lift ratio M 0.5 / M 0.3 on one grid against the lattice's Pr
   // wing is the lattice at both Machs: 0.15191 / 0.14333 = 1.0599 for this planform. The full
   // potential also has the nonlinear thickness–lift interaction of a 12 % section, which raises
   // the lift above Prandtl–Glauert: on the 2-D NACA 0012 (subcritical_test.cpp, h = c/32) the
-  // ratio M 0.5/M 0.3 is 1.1248 against PG's 1.1015, +2.1 %. Measured here at c/8: 1.0961
-  // (0.13111 / 0.11962), +3.4 % above the lattice, 19 Picard iterations at M 0.5 (max local
-  // Mach 0.67). Asserted: above the lattice's ratio, by less than 5 %.
+  // ratio M 0.5/M 0.3 is 1.1248 against PG's 1.1015, +2.1 %. Measured here: c/6 1.1065
+  // (0.12520 / 0.11315), +4.4 % above the lattice; c/8 1.0961 (0.13111 / 0.11962), +3.4 %
+  // (falling toward the 2-D excess); 19 Picard iterations at M 0.5 (max local Mach 0.67).
+  // Asserted at c/6: above the lattice's ratio, by less than 5 %.
   wing_case c;
-  c.cells_per_chord = lattice_level;
+  c.cells_per_chord = coarse_level;
   c.stretch_mach = 0.4;
   wing_case fast = c;
   fast.mach = 0.5;
