@@ -255,6 +255,26 @@ TEST_CASE("fplift: lift ratio M 0.5 / M 0.3 on one grid against the lattice's Pr
   if (!coarse_under_sanitizers) CHECK(ratio < 1.05 * reference);
 }
 
+TEST_CASE("fplift: the extrapolated Kutta condition converges and stays near Morino's",
+          "[aero_full_potential][fplift][coarse_under_sanitizers]") {
+  // `kutta_extrapolated` takes Φ_u − Φ_l linearly from the last two chord columns to x_te (here
+  // half a cell aft of the last column's centres: the trailing edge is on a node plane). The two
+  // forms differ by h/2 × the chordwise gradient of the jump, small where the Kutta condition
+  // holds (the jump is nearly constant near the edge). Measured at c/6: C_L 0.116652 against
+  // Morino's 0.116557 (+0.08 %), 12 Picard iterations; asserted converged, within 1 %.
+  wing_case c;
+  c.cells_per_chord = coarse_level;
+  const auto& morino = solved("rect" + std::to_string(c.cells_per_chord), c);
+  wing_case e = c;
+  e.extrapolated = true;
+  const auto r = solve_wing(e);
+  WARN("c/" << c.cells_per_chord << ": C_L extrapolated Kutta " << r.cl_circulation << ", Morino " << morino.cl_circulation
+            << ", " << r.iterations << " Picard");
+  CHECK(r.converged);
+  CHECK(r.kutta < 1e-10);
+  CHECK(std::abs(r.cl_circulation / morino.cl_circulation - 1.0) < 0.01);
+}
+
 TEST_CASE("fplift: box size: C_L changes by less than 0.5 % when the box grows 1.5x in y and z",
           "[aero_full_potential][fplift][coarse_under_sanitizers]") {
   // The brief's P2 target for the wake–cell-face jump with the horseshoe far field
