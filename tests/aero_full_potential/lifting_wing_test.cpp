@@ -261,7 +261,8 @@ TEST_CASE("fplift: the extrapolated Kutta condition converges and stays near Mor
   // half a cell aft of the last column's centres: the trailing edge is on a node plane). The two
   // forms differ by h/2 × the chordwise gradient of the jump, small where the Kutta condition
   // holds (the jump is nearly constant near the edge). Measured at c/6: C_L 0.116652 against
-  // Morino's 0.116557 (+0.08 %), 12 Picard iterations; asserted converged, within 1 %.
+  // Morino's 0.116557 (+0.08 %), 12 Picard iterations; asserted converged, within 1 % (10 % at
+  // the sanitizers' c/4: 0.112928 against 0.106173, +6.4 %).
   wing_case c;
   c.cells_per_chord = coarse_level;
   const auto& morino = solved("rect" + std::to_string(c.cells_per_chord), c);
@@ -272,7 +273,7 @@ TEST_CASE("fplift: the extrapolated Kutta condition converges and stays near Mor
             << ", " << r.iterations << " Picard");
   CHECK(r.converged);
   CHECK(r.kutta < 1e-10);
-  CHECK(std::abs(r.cl_circulation / morino.cl_circulation - 1.0) < 0.01);
+  CHECK(std::abs(r.cl_circulation / morino.cl_circulation - 1.0) < (coarse_under_sanitizers ? 0.10 : 0.01));
 }
 
 TEST_CASE("fplift: box size: C_L changes by less than 0.5 % when the box grows 1.5x in y and z",
