@@ -31,8 +31,9 @@
 ///    reached local Mach ≈ 1.25. Open point: from the freestream at once, M 0.5 converges at
 ///    R/8 (21 iterations) and R/12 (24) but diverges at R/16 (200 iterations, residual up, the
 ///    CG-scaling and sliver-velocity fixes tried did not help); the same grid converges by
-///    Mach continuation (0 → 0.1 → … → 0.5: 21 iterations at 0.5, 39 at 0.55). Until solve()
-///    does its own continuation (or a relaxed first step), start fine grids that way. The extension point is `solve()`: a Newton
+///    Mach continuation (0 → 0.1 → … → 0.5: 21 iterations at 0.5, 39 at 0.55). Start fine
+///    grids that way: continuation.hpp (`continue_to`, adaptive steps, the divergence guard
+///    `divergence_factor`, `state`/`restore` of the last converged field). The extension point is `solve()`: a Newton
 ///    step needs the Jacobian of `evaluate()` (the 2-D coloured finite differences carry over
 ///    with a 5 × 5 × 5 colouring) and a non-symmetric Krylov solver.
 ///  - The far field: 2-D's vortex + implicit Γ becomes the dipole updated from the field each
@@ -72,6 +73,9 @@ struct field_solver_settings {
   double linear_tolerance = 1e-3;   ///< η of each conjugate-gradient solve (relative)
   int max_linear_iterations = 2000;
   bool dipole_far_field = true;     ///< false: the freestream alone on the box faces
+  /// Divergence guard (continuation.hpp): stop early once |R|₂ exceeds this × the smallest
+  /// |R|₂ of the solve() so far (`field_diagnostics::diverged`); 0: off (run to max_iterations).
+  double divergence_factor = 0.0;
 
   void validate(const std::string& path) const {
     require(mach >= 0.0 && mach < 1.0, path + ".mach", mach, "in [0, 1) (a subsonic freestream)");
@@ -83,6 +87,8 @@ struct field_solver_settings {
     require(moment_tolerance >= 0.0, path + ".moment_tolerance", moment_tolerance, ">= 0");
     require(linear_tolerance > 0.0 && linear_tolerance < 1.0, path + ".linear_tolerance", linear_tolerance, "in (0, 1)");
     require(max_linear_iterations >= 1, path + ".max_linear_iterations", max_linear_iterations, ">= 1");
+    require(divergence_factor == 0.0 || divergence_factor > 1.0, path + ".divergence_factor", divergence_factor,
+            "0 (off) or > 1");
   }
 };
 
@@ -91,6 +97,7 @@ struct field_diagnostics {
   int linear_iterations = 0;     ///< conjugate-gradient iterations, all of them
   double residual_drop = 1.0;    ///< final |R|₂ / |R(freestream)|₂
   bool converged = false;
+  bool diverged = false;         ///< stopped by the divergence guard, or |R|₂ not finite
   /// Over the fluid cells, from the cell-centred velocities. A cut cell's centred velocity is
   /// first order (from one face where the other is closed): on the sphere at M 0.55, R/8, the
   /// maximum over all cells is 1.04 where the wall fit gives 0.95, so `max_uncut_mach` and the
@@ -137,6 +144,20 @@ class field_solver {
   /// Active (unknown) index of grid cell c, −1 if solid.
   int active(int c) const { return active_[static_cast<std::size_t>(c)]; }
   const Eigen::VectorXd& potential() const { return phi_; }
+  /// The field alone (Φ and the far-field moment): a continuation keeps the last converged one
+  /// and puts it back after a failed step (continuation.hpp); the conditions are not part of it.
+  struct field_state {
+    Eigen::VectorXd potential;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  };
+  field_state state() const { return {phi_, far_.moment}; }
+  void restore(const field_state& state) {
+    require(state.potential.size() == phi_.size(), "field_solver.state", state.potential.size(),
+            "a field of this solver's " + storesep::detail::to_text(phi_.size()) + " unknowns");
+    phi_ = state.potential;
+    far_.moment = state.moment;
+    evaluate();  // residual(), mass_flux() and velocity() of the restored field
+  }
   /// Cell-centred velocity of active cell a (freestream units).
   Eigen::Vector3d velocity(int a) const { return velocity_[static_cast<std::size_t>(a)]; }
 

@@ -276,6 +276,7 @@ STORESEP_DECL field_diagnostics field_solver::solve() {
   if (s_.dipole_far_field) far_.moment = measured_moment();
   evaluate();
   double norm = residual_.norm();
+  double smallest = norm;  // the divergence guard's reference
   Eigen::VectorXd step;
   for (int it = 0; it < s_.max_iterations && std::isfinite(norm); ++it) {
     if (norm <= s_.residual_drop * reference_residual_) { out.converged = true; break; }
@@ -292,12 +293,18 @@ STORESEP_DECL field_diagnostics field_solver::solve() {
     evaluate();
     norm = residual_.norm();
     out.iterations = it + 1;
+    smallest = std::min(smallest, norm);
+    if (s_.divergence_factor > 0.0 && norm > s_.divergence_factor * smallest) {
+      out.diverged = true;
+      break;
+    }
     if (s_.moment_tolerance > 0.0 && (far_.moment - previous).norm() <= s_.moment_tolerance * far_.moment.norm()) {
       out.converged = std::isfinite(norm);
       break;
     }
   }
   if (!out.converged && norm <= s_.residual_drop * reference_residual_) out.converged = true;
+  if (!std::isfinite(norm)) out.diverged = true;
   out.linear_iterations = linear_iterations_;
   out.residual_drop = norm / reference_residual_;
   out.dipole = far_.moment;
