@@ -43,38 +43,6 @@ field_solver_settings guarded(double mach = 0.0) {
   return s;
 }
 
-TEST_CASE("fprobust: a cold start that diverges converges by adaptive Mach continuation",
-          "[aero_full_potential][fprobust][coarse_under_sanitizers]") {
-  // The sphere, quarter box 2R, at M 0.7 (a supersonic pocket with a shock, local Mach 1.56):
-  // Picard from the freestream at once diverges (measured at R/8: the residual up 10× from its
-  // smallest after 9 iterations, where the guard stops it; without the guard it runs its 200
-  // iterations). The continuation converges (measured: 0 → 0.15 → 0.35 → 0.55 → 0.70, 214
-  // Picard iterations in all). The check can fail both ways: the cold start must diverge and
-  // be caught early, the continuation must reach M 0.7 with the 1e-8 residual drop.
-  const int n = full_or_coarse(8, 6);
-  const cut_cells cells(box_grid(quarter_box(1.0 / n, 2.0)), sphere);
-  field_solver cold(cells, guarded(0.7));
-  const auto d = cold.solve();
-  INFO("cold start at M 0.7, R/" << n << ": " << d.iterations << " iterations, residual drop " << d.residual_drop);
-  if (!coarse_under_sanitizers) {  // R/6 converges cold (70 iterations): the continuation is still run
-    CHECK_FALSE(d.converged);
-    CHECK(d.diverged);
-    CHECK(d.iterations < 50);
-  }
-
-  field_solver solver(cells, guarded());
-  const auto r = continue_to(solver, 0.7, final_bias);
-  std::ostringstream steps;
-  for (const auto& s : r.steps) steps << " M " << s.mach << ": " << s.iterations << (s.converged ? "," : " (failed),");
-  INFO(r.describe() << ";" << steps.str());
-  REQUIRE(r.converged());
-  CHECK(r.mach_reached == 0.7);
-  CHECK(solver.settings().mach == 0.7);
-  CHECK(r.diagnostics.residual_drop <= 1e-8);
-  CHECK(r.diagnostics.supersonic_cells > 0);
-  CHECK(r.steps.size() >= 3);
-}
-
 /// The largest difference of two fields' potentials, and of their surface speeds.
 struct field_difference {
   double potential = 0.0, speed = 0.0, dipole = 0.0;
@@ -93,7 +61,7 @@ TEST_CASE("fprobust: the continuation's end state does not depend on the path",
   // The end state is the discrete problem's at the target conditions: the adaptive path and
   // the fixed 0.1 steps (growth 1) must agree to the residual tolerance. With |R|₂ ≤ 1e-8 of
   // the blocked flux, the potential's error is about cond(L) × 1e-8 × |R(freestream)|; measured
-  // at R/6, M 0.6 (a small supersonic pocket): see the INFO.
+  // at R/6, M 0.6 (a small supersonic pocket): max |ΔΦ| 3.4e-10, surface speeds 2.0e-9.
   // Tolerances 1e-6 on Φ and on the speeds (the field's scale is 1): a different branch or an
   // unconverged field differs by 1e-3 or more (one Picard iteration short: 1e-4, measured).
   const int n = full_or_coarse(6, 4);
@@ -193,21 +161,42 @@ TEST_CASE("fprobust: the potential shock relation behind the diagnostic's downst
   CHECK_THROWS_WITH(potential_shock_downstream_mach(0.9), Catch::Contains("shock.upstream_mach"));
 }
 
-TEST_CASE("fprobust: shock Mach diagnostic and the validity warning on the sphere",
+TEST_CASE("fprobust: a cold start that diverges is reached by continuation; shock Mach and the validity warning",
           "[aero_full_potential][fprobust][coarse_under_sanitizers]") {
-  // The sphere (quarter box 2R) by continuation. M 0.5: subcritical (critical Mach ≈ 0.57,
-  // sphere_full_potential_test.cpp): no supersonic cell, no transition, M_s 0, no warning.
-  // M 0.6: a pocket ending in a weak shock (measured at R/8: M_s 1.106, no warning at 1.3; the
-  // warning forced with the threshold 1.05). M 0.7: a strong one (measured M_s 1.56 > 1.3: the
-  // warning, naming the shock Mach and the threshold). The shock Mach cannot be below the
-  // local Mach of any uncut cell upstream of it on its line, nor above the field's maximum.
+  // The sphere, quarter box 2R, R/8. At M 0.7 (a supersonic pocket ending in a shock) Picard
+  // from the freestream at once diverges (measured: the residual up 10× from its smallest after
+  // 9 iterations, where the guard stops it; without the guard it runs its 200 iterations). The
+  // continuation reaches it, here in three legs for the diagnostics on the way (0 → 0.15 → 0.35
+  // → 0.5; 0.6; 0.7: 157 Picard iterations at 0.7). The check can fail both ways: the cold start
+  // must diverge and be caught early, the continuation must reach M 0.7 with the 1e-8 drop.
+  // The diagnostics: M 0.5 is subcritical (critical Mach ≈ 0.57, sphere_full_potential_test.cpp):
+  // no supersonic cell, no transition, M_s 0, no warning. M 0.6: a pocket ending in a weak
+  // shock (measured M_s 1.106 near the equator; no warning at 1.3, the warning forced with the
+  // threshold 1.05). M 0.7: a strong one (measured M_s 1.559 > 1.3: the warning, naming the
+  // shock Mach and the threshold). The jump at M 0.7 against the equal-ρq (isentropic) shock
+  // from its M_s: measured downstream Mach 0.611 against 0.576; tolerance 0.05 (the jump is
+  // smeared over 2–3 cells and re-expands around the sphere: about the change of M over one
+  // cell behind it). Weaker than asked: at R/8, M 0.65 the gap is 0.057 (M_s 1.296), and at
+  // M 0.6 (a weak jump, M_s 1.1) the smallest Mach behind it is 0.18 below the jump's (the wall
+  // fit's scatter): not checked; R/10 and R/12 at M 0.65 in [fprobust_slow].
   const int n = full_or_coarse(8, 6);
   const cut_cells cells(box_grid(quarter_box(1.0 / n, 2.0)), sphere);
+  field_solver cold(cells, guarded(0.7));
+  const auto d = cold.solve();
+  INFO("cold start at M 0.7, R/" << n << ": " << d.iterations << " iterations, residual drop " << d.residual_drop);
+  if (!coarse_under_sanitizers) {  // R/6 converges cold (70 iterations): the continuation is still run
+    CHECK_FALSE(d.converged);
+    CHECK(d.diverged);
+    CHECK(d.iterations < 50);
+  }
+
   field_solver solver(cells, guarded());
   continuation_settings sweep;
-  REQUIRE(continue_to(solver, 0.5, final_bias, sweep).converged());
+  const auto r5 = continue_to(solver, 0.5, final_bias, sweep);
+  REQUIRE(r5.converged());
+  CHECK(r5.steps.size() >= 3);
   const auto sub = shock_diagnostics(solver);
-  INFO("M 0.5: max Mach " << sub.max_local_mach << ", supersonic " << sub.supersonic_cells);
+  INFO("M 0.5: " << r5.describe() << "; max Mach " << sub.max_local_mach << ", supersonic " << sub.supersonic_cells);
   CHECK(sub.supersonic_cells == 0);
   CHECK(sub.transitions == 0);
   CHECK(sub.shock_mach == 0.0);
@@ -235,38 +224,42 @@ TEST_CASE("fprobust: shock Mach diagnostic and the validity warning on the spher
   CHECK(forced.warning->find("shock Mach 1.1") != std::string::npos);
 
   sweep.start_mach = 0.6;
-  REQUIRE(continue_to(solver, 0.7, final_bias, sweep).converged());
+  const auto r7 = continue_to(solver, 0.7, final_bias, sweep);
+  INFO("M 0.7: " << r7.describe());
+  REQUIRE(r7.converged());
+  CHECK(r7.mach_reached == 0.7);
+  CHECK(solver.settings().mach == 0.7);
+  CHECK(r7.diagnostics.residual_drop <= 1e-8);
   const auto strong = shock_diagnostics(solver);
-  INFO("M 0.7: M_s " << strong.shock_mach << ", downstream " << strong.downstream_mach);
+  const double jump = potential_shock_downstream_mach(strong.shock_mach);
+  INFO("M 0.7: M_s " << strong.shock_mach << ", downstream " << strong.downstream_mach << ", equal-rho-q jump " << jump);
   CHECK(strong.shock_mach > 1.3);
   CHECK(strong.shock_mach > weak.shock_mach);
+  if (!coarse_under_sanitizers) CHECK(std::abs(strong.downstream_mach - jump) < 0.05);
   REQUIRE(strong.warning);
   CHECK(strong.warning->find("exceeds 1.30") != std::string::npos);
   strict.upstream_cells = 0;
   CHECK_THROWS_WITH(shock_diagnostics(solver, strict), Catch::Contains("shock_diagnostics.upstream_cells"));
 }
 
-TEST_CASE("fprobust: the captured shock's jump against the isentropic potential shock relation",
-          "[aero_full_potential][fprobust][coarse_under_sanitizers]") {
-  // The sphere at M 0.65, R/10 (R/6 under the sanitizers): the strongest transition's
-  // downstream Mach (the smallest within 3 cells behind it) against the equal-ρq jump from its
-  // M_s. The captured jump is smeared over 2–3 cells and the flow behind it re-expands around
-  // the sphere, so the match is to the cells' resolution: measured M_s 1.326, downstream
-  // 0.712 against 0.725 at R/10 (R/12: 1.337, 0.729 against 0.716). Tolerance 0.05 in Mach
-  // (about the change of M over one cell behind the shock). Weaker than asked: at R/8 the gap
-  // is 0.057, and at M 0.6 (M_s 1.1, R/8–R/12) the smallest Mach behind the transition is
-  // 0.15–0.02 below the jump's (the wall fit's scatter, a weak jump smeared): not checked.
-  const int n = full_or_coarse(10, 6);
-  const cut_cells cells(box_grid(quarter_box(1.0 / n, 2.0)), sphere);
-  field_solver solver(cells, guarded());
-  const auto r = continue_to(solver, 0.65, final_bias);
-  REQUIRE(r.converged());
-  const auto s = shock_diagnostics(solver);
-  const double expected = potential_shock_downstream_mach(s.shock_mach);
-  INFO("R/" << n << ", M 0.65: M_s " << s.shock_mach << ", downstream " << s.downstream_mach << ", equal-rho-q jump "
-            << expected << "; " << r.describe());
-  CHECK(s.shock_mach > 1.2);
-  if (!coarse_under_sanitizers) CHECK(std::abs(s.downstream_mach - expected) < 0.05);
+TEST_CASE("fprobust: the captured shock's jump against the isentropic shock relation on finer grids",
+          "[.slow][fprobust_slow]") {
+  // The sphere at M 0.65, R/10 and R/12: the strongest transition's downstream Mach (the
+  // smallest within 3 cells behind it) against the equal-ρq jump from its M_s. Measured:
+  // R/10: M_s 1.326, downstream 0.712 against 0.725; R/12: 1.337, 0.729 against 0.716.
+  // Tolerance 0.05 in Mach (the default set's, at R/8 and M 0.7).
+  for (int n : {10, 12}) {
+    const cut_cells cells(box_grid(quarter_box(1.0 / n, 2.0)), sphere);
+    field_solver solver(cells, guarded());
+    const auto r = continue_to(solver, 0.65, final_bias);
+    REQUIRE(r.converged());
+    const auto s = shock_diagnostics(solver);
+    const double expected = potential_shock_downstream_mach(s.shock_mach);
+    INFO("R/" << n << ", M 0.65: M_s " << s.shock_mach << ", downstream " << s.downstream_mach << ", equal-rho-q jump "
+              << expected << "; " << r.describe());
+    CHECK(s.shock_mach > 1.2);
+    CHECK(std::abs(s.downstream_mach - expected) < 0.05);
+  }
 }
 
 TEST_CASE("fprobust: the body of revolution's level is the signed distance (a sphere, the spheroid's poles)",
@@ -306,12 +299,13 @@ TEST_CASE("fprobust: the body of revolution's level is the signed distance (a sp
 TEST_CASE("fprobust: the spheroid as a body of revolution: q_max against Lamb, as the analytic level",
           "[aero_full_potential][fprobust][coarse_under_sanitizers]") {
   // Lamb §373, a/b = 4: q_max/U = 2/(2 − α₀) = 1.08156 (sphere_full_potential_test.cpp's case,
-  // the same grid: b/4, box |x| ≤ 1.6a, y, z ≤ 1.2a). The profile R(s) = b √(1 − (s/a − 1)²)
-  // through body_of_revolution must give the analytic level's figure (measured: q_max 1.08128
-  // against 1.08127, −0.026 % from Lamb) — the polyline's sagitta at the poles, 1e-4 b, is far
-  // below the cell. Tolerances: Lamb ±1 % (the existing test's), the analytic body's ±1e-4.
+  // its box |x| ≤ 1.6a, y, z ≤ 1.2a; b/3 here). The profile R(s) = b √(1 − (s/a − 1)²) through
+  // body_of_revolution must give the analytic level's figure (measured at b/4: q_max 1.08128
+  // against 1.08127, −0.026 % from Lamb; b/3: 1.08046 for both, −0.10 %) — the polyline's sagitta at the
+  // poles, 1e-4 b, is far below the cell. Tolerances: Lamb ±1 % (the existing test's), the
+  // analytic body's ±1e-4.
   const double a = 1.0, b = 0.25;
-  box_grid_settings g = quarter_box(b / full_or_coarse(4, 3), 1.6);
+  box_grid_settings g = quarter_box(b / 3.0, 1.6);
   g.upper = Eigen::Vector3d(1.6, 1.2, 1.2);
   const cut_cells revolved(box_grid(g), implicit_body::body_of_revolution(Eigen::Vector3d(-a, 0.0, 0.0), 2.0 * a, [=](double s) {
                              const double u = s / a - 1.0;
@@ -415,7 +409,10 @@ spheroid_figures spheroid_at(double cells_per_b, double lateral, double mach) {
   g.upper = Eigen::Vector3d(1.6, lateral, lateral);
   const cut_cells cells(box_grid(g), implicit_body::prolate_spheroid(Eigen::Vector3d::Zero(), 1.0, b));
   field_solver solver(cells, guarded());
-  const auto r = continue_to(solver, mach, final_bias);
+  continuation_settings from_03;  // M 0.3 converges cold on these grids: two solves, not four
+  from_03.start_mach = 0.3;
+  from_03.initial_step = 0.2;
+  const auto r = continue_to(solver, mach, final_bias, from_03);
   spheroid_figures f;
   f.converged = r.converged();
   f.q_max = fitted_intercept(solver.surface(), [](const Eigen::Vector3d& p) { return p.x() * p.x(); }, 0.25);
@@ -437,8 +434,9 @@ TEST_CASE("fprobust: box-size independence on the spheroid at M 0.5 (brief P6)",
   // z. The spheroid a/b 4 at M 0.5, b/3: lateral half-width 1.2a → 1.8a (the dipole far field
   // needs it beyond a, sphere_full_potential_test.cpp). Figures: q_max (the fit), the dipole
   // moment (the body's far field: its volume × (1 + k₁) at M 0), the surface's maximum Mach.
-  // Measured at M 0.55: q_max −0.14 %, moment −0.02 % (b/4). Tolerance 1 % (the brief's).
-  // Mass conservation (brief P5) around the body: net/inflow ≤ 1e-8 (the residual drop).
+  // Measured: q_max −0.115 %, moment −0.017 %, max Mach +0.12 % (b/3, M 0.5); b/4 at M 0.55:
+  // q_max −0.14 %, moment −0.02 %. Tolerance 1 % (the brief's). Mass conservation (brief P5)
+  // around the body: net/inflow ≤ 1e-8 (the residual drop; measured 6e-12).
   const double n = full_or_coarse(3.0, 2.0);
   const auto small = spheroid_at(n, 1.2, 0.5), large = spheroid_at(n, 1.8, 0.5);
   INFO("b/" << n << ", lateral 1.2 -> 1.8: cells " << small.cells << " -> " << large.cells << ", q_max " << small.q_max
@@ -458,7 +456,8 @@ TEST_CASE("fprobust: grid convergence at three levels on the spheroid at M 0.5",
           "[aero_full_potential][fprobust][coarse_under_sanitizers]") {
   // Three levels h = b/2, b/3, b/4.5 (ratio 1.5), box 1.6 × 1.2 × 1.2 (a = 1): the dipole
   // moment and q_max converge monotonically; observed order p = ln(|f₁ − f₂| / |f₂ − f₃|) / ln 1.5.
-  // Measured: see the INFO. The wall is first order, the interior second: p between 1 and 3
+  // Measured: dipole 0.0298962, 0.0299782, 0.0300030 (p 2.94); q_max 1.087531, 1.088774,
+  // 1.089205 (p 2.62). The wall is first order, the interior second: p between 1 and 3 was
   // expected; checked: monotone and p > 0.8 for the moment (q_max's fit is noisier: monotone).
   std::vector<double> levels = {2.0, 3.0, 4.5};
   if (coarse_under_sanitizers) levels = {2.0, 3.0};
