@@ -25,8 +25,11 @@
 /// target conditions, so it does not depend on the path (tested against the fixed 0.1 steps,
 /// tests/aero_full_potential/robustness_test.cpp), unless the problem has several solutions
 /// (brief P3: transonic folds; not seen on the closed bodies tested).
-/// The solver should be built with `divergence_factor` set (10 is the default here's advice):
-/// without it a diverging step runs its full max_iterations before it counts as failed.
+/// Build the solver with `divergence_factor` set (10 in the tests): without it a diverging
+/// step runs its full max_iterations before it counts as failed. The budget is checked after
+/// each solve (a solve is not cut short by it), so it may be passed by one solve's iterations.
+/// Measured (Release, one core): the sphere at R/16 (61804 cells), M 0.5, from the freestream:
+/// 0 → 0.15 → 0.35 → 0.5, 51 Picard iterations, 3.4 s (the fixed 0.1 steps: 72, 5.2 s).
 
 #include <cmath>
 #include <optional>
@@ -139,7 +142,7 @@ inline continuation_result continue_to(field_solver& solver, double mach, densit
       }
       solver.restore(*saved);  // back to the last converged field and its conditions
       solver.set_conditions(out.mach_reached, bias_at(out.mach_reached));
-      step *= 0.5;
+      step = 0.5 * (next - out.mach_reached);  // half the step that failed (it may have been cut to the target)
       if (step < settings.min_step) {
         out.status = continuation_status::step_underflow;
         return out;

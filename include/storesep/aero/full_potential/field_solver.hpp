@@ -73,8 +73,10 @@ struct field_solver_settings {
   double linear_tolerance = 1e-3;   ///< η of each conjugate-gradient solve (relative)
   int max_linear_iterations = 2000;
   bool dipole_far_field = true;     ///< false: the freestream alone on the box faces
-  /// Divergence guard (continuation.hpp): stop early once |R|₂ exceeds this × the smallest
-  /// |R|₂ of the solve() so far (`field_diagnostics::diverged`); 0: off (run to max_iterations).
+  /// Divergence guard (continuation.hpp): stop early once |R|₂ exceeds both this × the smallest
+  /// |R|₂ of the solve() so far and the |R|₂ it started from (`field_diagnostics::diverged`);
+  /// 0: off (run to max_iterations). A rise that stays below the start can be Picard's own
+  /// transient: the spheroid a/b 4 at b/6, M 0.5 → 0.55 rises 10× and then converges.
   double divergence_factor = 0.0;
 
   void validate(const std::string& path) const {

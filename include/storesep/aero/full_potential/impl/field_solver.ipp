@@ -276,7 +276,8 @@ STORESEP_DECL field_diagnostics field_solver::solve() {
   if (s_.dipole_far_field) far_.moment = measured_moment();
   evaluate();
   double norm = residual_.norm();
-  double smallest = norm;  // the divergence guard's reference
+  const double initial = norm;  // the divergence guard's references
+  double smallest = norm;
   Eigen::VectorXd step;
   for (int it = 0; it < s_.max_iterations && std::isfinite(norm); ++it) {
     if (norm <= s_.residual_drop * reference_residual_) { out.converged = true; break; }
@@ -294,7 +295,7 @@ STORESEP_DECL field_diagnostics field_solver::solve() {
     norm = residual_.norm();
     out.iterations = it + 1;
     smallest = std::min(smallest, norm);
-    if (s_.divergence_factor > 0.0 && norm > s_.divergence_factor * smallest) {
+    if (s_.divergence_factor > 0.0 && norm > s_.divergence_factor * smallest && norm > initial) {
       out.diverged = true;
       break;
     }
