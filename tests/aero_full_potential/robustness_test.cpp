@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -221,7 +222,9 @@ TEST_CASE("fprobust: a cold start that diverges is reached by continuation; shoc
   REQUIRE(forced.warning);
   INFO(*forced.warning);
   CHECK(forced.warning->find("exceeds 1.05") != std::string::npos);
-  CHECK(forced.warning->find("shock Mach 1.1") != std::string::npos);
+  std::ostringstream named;  // the text names the shock Mach (two decimals)
+  named << std::fixed << std::setprecision(2) << "shock Mach " << weak.shock_mach << " ";
+  CHECK(forced.warning->find(named.str()) != std::string::npos);
 
   sweep.start_mach = 0.6;
   const auto r7 = continue_to(solver, 0.7, final_bias, sweep);
@@ -302,10 +305,10 @@ TEST_CASE("fprobust: the spheroid as a body of revolution: q_max against Lamb, a
   // its box |x| ≤ 1.6a, y, z ≤ 1.2a; b/3 here). The profile R(s) = b √(1 − (s/a − 1)²) through
   // body_of_revolution must give the analytic level's figure (measured at b/4: q_max 1.08128
   // against 1.08127, −0.026 % from Lamb; b/3: 1.08046 for both, −0.10 %) — the polyline's sagitta at the
-  // poles, 1e-4 b, is far below the cell. Tolerances: Lamb ±1 % (the existing test's), the
-  // analytic body's ±1e-4.
+  // poles, 1e-4 b, is far below the cell. Tolerances: Lamb ±1 % (the existing test's; ±3 % at
+  // b/2 under the sanitizers), the analytic body's ±1e-4.
   const double a = 1.0, b = 0.25;
-  box_grid_settings g = quarter_box(b / 3.0, 1.6);
+  box_grid_settings g = quarter_box(b / full_or_coarse(3.0, 2.0), 1.6);
   g.upper = Eigen::Vector3d(1.6, 1.2, 1.2);
   const cut_cells revolved(box_grid(g), implicit_body::body_of_revolution(Eigen::Vector3d(-a, 0.0, 0.0), 2.0 * a, [=](double s) {
                              const double u = s / a - 1.0;
@@ -322,7 +325,7 @@ TEST_CASE("fprobust: the spheroid as a body of revolution: q_max against Lamb, a
   const double alpha0 = 2.0 * (1.0 - e * e) / (e * e * e) * (0.5 * std::log((1.0 + e) / (1.0 - e)) - e);
   const double qr = q_max(sr), qa = q_max(sa);
   INFO("q_max: body of revolution " << qr << ", analytic level " << qa << ", Lamb " << 2.0 / (2.0 - alpha0));
-  CHECK(qr == Approx(2.0 / (2.0 - alpha0)).epsilon(0.01));
+  CHECK(qr == Approx(2.0 / (2.0 - alpha0)).epsilon(full_or_coarse(0.01, 0.03)));
   CHECK(qr == Approx(qa).epsilon(1e-4));
 }
 
