@@ -514,4 +514,24 @@ TEST_CASE("fprobust: the sphere's cold start at R/16, M 0.5 (the field solver's 
   CHECK(diff.speed < 1e-6);
 }
 
+TEST_CASE("fprobust: the divergence guard lets a Picard transient through (spheroid b/6, M 0.55)",
+          "[.slow][fprobust_slow]") {
+  // The spheroid a/b 4 at b/6 (64079 cells), 0.35 → 0.55: the residual rises about 10× from
+  // its smallest after 8 iterations and then converges (21 iterations; the flow is subsonic,
+  // surface Mach ≤ 0.61). A guard on the rise alone rejected that step five times and stopped
+  // at M 0.5375 (step underflow); with the rise required to pass the solve's starting residual
+  // too (field_solver_settings::divergence_factor) the default continuation converges: measured
+  // 0 → 0.15 → 0.35 → 0.55, 48 Picard iterations, no step rejected.
+  const auto f = spheroid_at(6.0, 1.2, 0.55);
+  box_grid_settings g = quarter_box(0.25 / 6.0, 1.6);
+  g.upper = Eigen::Vector3d(1.6, 1.2, 1.2);
+  const cut_cells cells(box_grid(g), implicit_body::prolate_spheroid(Eigen::Vector3d::Zero(), 1.0, 0.25));
+  field_solver solver(cells, guarded());
+  const auto r = continue_to(solver, 0.55, final_bias);
+  INFO(r.describe() << "; from M 0.3: converged " << f.converged << ", q_max " << f.q_max);
+  CHECK(f.converged);
+  CHECK(r.converged());
+  CHECK(r.rejected_steps == 0);
+}
+
 }  // namespace STORESEP_UNITY_ID
