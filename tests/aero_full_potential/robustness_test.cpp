@@ -133,7 +133,7 @@ TEST_CASE("fprobust: a continuation that cannot go on says so and keeps the last
   field_solver_settings s;
   s.divergence_factor = 0.5;
   CHECK_THROWS_WITH(field_solver(cells, s), Catch::Contains("field_solver.divergence_factor"));
-  CHECK_THROWS_WITH(budget.restore({Eigen::VectorXd::Zero(3), Eigen::Vector3d::Zero()}), Catch::Contains("field_solver.state"));
+  CHECK_THROWS_WITH(budget.restore({Eigen::VectorXd::Zero(3), Eigen::Vector3d::Zero(), {}}), Catch::Contains("field_solver.state"));
 }
 
 TEST_CASE("fprobust: the potential shock relation behind the diagnostic's downstream Mach", "[aero_full_potential][fprobust]") {
