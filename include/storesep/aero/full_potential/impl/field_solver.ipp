@@ -438,6 +438,8 @@ STORESEP_DECL field_diagnostics field_solver::solve() {
   if (s_.dipole_far_field) far_.moment = measured_moment();
   evaluate();
   double norm = residual_.norm();
+  const double initial = norm;  // the divergence guard's references
+  double smallest = norm;
   Eigen::VectorXd step;
   const double kutta_tolerance = 1e3 * s_.residual_drop * cells_.grid().spacing().maxCoeff();
   auto kutta_converged = [&] {
@@ -469,6 +471,11 @@ STORESEP_DECL field_diagnostics field_solver::solve() {
     evaluate();
     norm = residual_.norm();
     out.iterations = it + 1;
+    smallest = std::min(smallest, norm);
+    if (s_.divergence_factor > 0.0 && norm > s_.divergence_factor * smallest && norm > initial) {
+      out.diverged = true;
+      break;
+    }
     if (s_.moment_tolerance > 0.0 && (far_.moment - previous).norm() <= s_.moment_tolerance * far_.moment.norm()) {
       out.converged = std::isfinite(norm);
       break;
@@ -476,6 +483,7 @@ STORESEP_DECL field_diagnostics field_solver::solve() {
   }
   if (!out.converged && norm <= s_.residual_drop * reference_residual_ && kutta_converged()) out.converged = true;
   for (double k : kutta_) out.kutta_residual = std::max(out.kutta_residual, std::abs(k));
+  if (!std::isfinite(norm)) out.diverged = true;
   out.linear_iterations = linear_iterations_;
   out.residual_drop = norm / reference_residual_;
   out.dipole = far_.moment;
