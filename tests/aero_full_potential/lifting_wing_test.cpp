@@ -293,6 +293,20 @@ TEST_CASE("fplift: box size: C_L changes by less than 0.5 % when the box grows 1
   CHECK(std::abs(change) < (coarse_under_sanitizers ? 0.01 : 0.005));
 }
 
+/// AGARD AR-138's ONERA M6 at α 3.06°: semispan 1.1963 m, root chord 0.8059 m, taper 0.562,
+/// leading-edge sweep 30°; the ONERA D section approximated by a NACA 4-digit 9.8 % (closed
+/// trailing edge).
+wing_case onera_m6() {
+  wing_case c;
+  c.root = 0.8059;
+  c.tip = 0.562 * 0.8059;
+  c.semispan = 1.1963;
+  c.sweep = 30.0 * degree;
+  c.thickness = 0.098;
+  c.alpha = 3.06 * degree;
+  return c;
+}
+
 TEST_CASE("fplift: ONERA M6 planform (coarse) at M 0.5, alpha 3.06 deg converges and lifts",
           "[aero_full_potential][fplift][coarse_under_sanitizers]") {
   // AGARD AR-138's ONERA M6 planform: semispan 1.1963 m, root chord 0.8059 m, taper 0.562,
@@ -302,13 +316,7 @@ TEST_CASE("fplift: ONERA M6 planform (coarse) at M 0.5, alpha 3.06 deg converges
   // lattice's 0.2013 of the same planform: measured at c_r/8 C_L 0.1523 (pressure 0.1422),
   // 18 Picard iterations; asserted converged, and C_L between 0.6 and 1 of the lattice (the
   // tip chord has 4.5 cells: the first-order gap of the swept wing above).
-  wing_case c;
-  c.root = 0.8059;
-  c.tip = 0.562 * 0.8059;
-  c.semispan = 1.1963;
-  c.sweep = 30.0 * degree;
-  c.thickness = 0.098;
-  c.alpha = 3.06 * degree;
+  wing_case c = onera_m6();
   c.mach = c.stretch_mach = 0.5;
   c.cells_per_chord = lattice_level;
   const auto r = solve_wing(c);
@@ -329,13 +337,7 @@ TEST_CASE("fplift: ONERA M6 Mach continuation toward M 0.8395 (reports where Pic
   // and 0.8395 diverges: the lagged density of Picard drops the
   // hyperbolic part of the operator (the 2-D prototype's finding, field_solver.hpp). The
   // published inviscid C_L 0.27–0.32 at M 0.8395 is therefore not asserted (weaker than asked).
-  wing_case c;
-  c.root = 0.8059;
-  c.tip = 0.562 * 0.8059;
-  c.semispan = 1.1963;
-  c.sweep = 30.0 * degree;
-  c.thickness = 0.098;
-  c.alpha = 3.06 * degree;
+  wing_case c = onera_m6();
   c.stretch_mach = 0.8395;
   const implicit_wing wing(planform(c));
   const cut_cells cells(box_grid(half_box(c)), wing.body());
