@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "aero_panel/solver_meshes.hpp"
+#include "field_fixtures.hpp"
 #include "storesep/aero/full_potential/panel_boundary.hpp"
 #include "storesep/core/error.hpp"
 #include "storesep/core/units.hpp"
@@ -57,6 +58,46 @@ TEST_CASE("panel_boundary: the sphere's exact potential in the solver's frame at
   on.freestream_A = aero::freestream_in_aircraft_axes(V, 0.0, 0.0);
   const aero::panel::panel_solution s = pm.solve(on);
   CHECK_THROWS_AS(panel_boundary(pm, s, solver_placement{}, 0.0), invalid_input);
+}
+
+TEST_CASE("panel_boundary as the field box's Dirichlet value: the unit sphere at M 0 as with the exact dipole far field",
+          "[aero_full_potential][panel_boundary][fp3d][coarse_under_sanitizers]") {
+  // The same cut-cell field (quarter box, half-width 2R, R/6) with two box values: the dipole
+  // measured from the field (exact for the sphere at M 0, sphere_full_potential_test.cpp) and
+  // the panel method's potential (24 rings: its error at the box faces is 2 δ (R/r)² ≈ 1e-3 R,
+  // δ the facet sag). The wall speed inside feels the box value's error attenuated ((R/L)³ ≈
+  // 1/8 for the dipole it carries): q_eq within 0.1 % of the dipole's; both are the field's
+  // own −1.4 % from 1.5 at R/6. Measured: 1.47947 (dipole) and 1.47934 (panels), −0.009 %.
+  using namespace storesep::test::fp3d;
+  const int n = full_or_coarse(6, 4);
+  const cut_cells cells(box_grid(quarter_box(1.0 / n, 2.0)), implicit_body::sphere(Eigen::Vector3d::Zero(), 1.0));
+  field_solver with_dipole(cells, {});
+  REQUIRE(with_dipole.solve().converged);
+  const double dipole_q = equator_speed(with_dipole.surface());
+
+  const aero::panel::panel_method pm(test::solver_meshes::spheroid(1.0, 1.0, 24, 48), 0.0);
+  aero::panel::onset_flow on;
+  on.freestream_A = aero::freestream_in_aircraft_axes(100.0, 0.0, 0.0);
+  const aero::panel::panel_solution sol = pm.solve(on);
+  const panel_boundary boundary(pm, sol, solver_placement::for_flight(0.0, 0.0, Eigen::Vector3d::Zero()), 100.0);
+  field_solver_settings s;
+  s.boundary_potentials = [&](const Eigen::Matrix3Xd& p, Eigen::VectorXd& out) { boundary.potentials(p, out); };
+  field_solver with_panels(cells, s);
+  REQUIRE(with_panels.solve().converged);
+  const double panel_q = equator_speed(with_panels.surface());
+  INFO("q_eq: dipole far field " << dipole_q << ", panel boundary " << panel_q << " (" << 100 * (panel_q / dipole_q - 1) << " %)");
+  CHECK(panel_q == Approx(dipole_q).epsilon(1e-3));
+  CHECK(panel_q == Approx(1.5).epsilon(full_or_coarse(0.02, 0.04)));
+
+  // bad boundary values are refused before any work, naming the key
+  field_solver_settings bad;
+  bad.boundary_potentials = [](const Eigen::Matrix3Xd& p, Eigen::VectorXd& out) {
+    out = p.row(0).transpose();
+    out[0] = std::nan("");
+  };
+  CHECK_THROWS_WITH(field_solver(cells, bad), Catch::Contains("field_solver.boundary_potentials"));
+  bad.boundary_potentials = [](const Eigen::Matrix3Xd&, Eigen::VectorXd& out) { out.resize(3); };
+  CHECK_THROWS_WITH(field_solver(cells, bad), Catch::Contains("one potential per box face"));
 }
 
 }  // namespace STORESEP_UNITY_ID

@@ -90,6 +90,7 @@
 #include <Eigen/Sparse>
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -113,6 +114,13 @@ struct field_solver_settings {
   double linear_tolerance = 1e-3;   ///< η of each conjugate-gradient solve (relative)
   int max_linear_iterations = 2000;
   bool dipole_far_field = true;     ///< false: the freestream alone on the box faces
+  /// The box faces' Dirichlet values given from outside and fixed for the solve: the total
+  /// potential Φ at the columns of `points` (physical, this solver's frame, U∞ = 1), e.g.
+  /// panel_boundary.hpp's integral representation (report 000 eq. 4). Called once, at
+  /// construction, with every box face's centre. Absent: the dipole (and the wake's horseshoe)
+  /// far field, updated from the field. Closed bodies only: with a wake the box faces' jump must
+  /// be the field's own Γ, which needs the panel coupling (not built yet).
+  std::function<void(const Eigen::Matrix3Xd& points, Eigen::VectorXd& potentials)> boundary_potentials;
   /// Divergence guard (continuation.hpp): stop early once |R|₂ exceeds both this × the smallest
   /// |R|₂ of the solve() so far and the |R|₂ it started from (`field_diagnostics::diverged`);
   /// 0: off (run to max_iterations). A rise that stays below the start can be Picard's own
@@ -137,6 +145,8 @@ struct field_solver_settings {
     require(divergence_factor == 0.0 || divergence_factor > 1.0, path + ".divergence_factor", divergence_factor,
             "0 (off) or > 1");
     if (wake) wake->validate(path + ".wake");
+    require(!(wake && boundary_potentials), path + ".boundary_potentials", "given",
+            "absent for a lifting body (a wake's jump on the box faces needs the panel coupling, not built yet)");
   }
 };
 
@@ -231,6 +241,7 @@ class field_solver {
     int dir = 0;
     double area = 0.0;      ///< a A [m²]
     double distance = 0.0;  ///< [m]
+    double fixed_boundary = 0.0;  ///< a box face's Dirichlet value from `boundary_potentials`
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     int upstream_lo = -1, upstream_hi = -1;  ///< the faces before lo / after hi along dir
     int value_ll = -1, value_hh = -1, value_lh = -1, value_hl = -1;  ///< offsets into the matrix

@@ -10,7 +10,8 @@
 /// eq. 4 (the volume integral of the nonlinear remainder G_nl, volume_integral.hpp) is the next
 /// part: it adds to the same points.
 ///
-/// The values are evaluated once per solution (a box of n cells a side has 6 n² boundary faces:
+/// `field_solver_settings::boundary_potentials` takes it (closed bodies for now; a lifting body
+/// needs the coupling, whose Γ the box faces must carry). The values are evaluated once per solution (a box of n cells a side has 6 n² boundary faces:
 /// evaluate them in one `potentials` call, in parallel through the panel method's threads).
 
 #include <Eigen/Core>

@@ -137,6 +137,23 @@ STORESEP_DECL field_solver::field_solver(const cut_cells& cells, const field_sol
   if (g.symmetry(1)) far_.centre.y() = 0.0;
   if (g.symmetry(2)) far_.centre.z() = 0.0;
   if (s_.wake) setup_wake();
+  if (s_.boundary_potentials) {  // the box faces' fixed Dirichlet values, in one call
+    std::vector<std::size_t> box;
+    for (std::size_t q = 0; q < faces_.size(); ++q)
+      if (faces_[q].lo < 0 || faces_[q].hi < 0) box.push_back(q);
+    Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(box.size()));
+    for (std::size_t k = 0; k < box.size(); ++k) points.col(static_cast<Eigen::Index>(k)) = faces_[box[k]].centre;
+    Eigen::VectorXd values;
+    s_.boundary_potentials(points, values);
+    require(values.size() == points.cols(), "field_solver.boundary_potentials", values.size(),
+            "one potential per box face (" + std::to_string(points.cols()) + ")");
+    for (std::size_t k = 0; k < box.size(); ++k) {
+      const double v = values[static_cast<Eigen::Index>(k)];
+      require(std::isfinite(v), "field_solver.boundary_potentials", v,
+              "a finite potential at every box face (this one at " + storesep::detail::to_text(faces_[box[k]].centre.transpose()) + ")");
+      faces_[box[k]].fixed_boundary = v;
+    }
+  }
   // The freestream start and the reference residual (the flux the body blocks, at M 0).
   phi_.resize(na);
   for (int a = 0; a < na; ++a) {
@@ -257,6 +274,7 @@ STORESEP_DECL void field_solver::set_conditions(double mach, density_bias bias) 
 }
 
 STORESEP_DECL double field_solver::boundary_value(const face& f) const {
+  if (s_.boundary_potentials) return f.fixed_boundary;
   const double v = s_.dipole_far_field ? far_.potential(f.centre) : f.centre.x();
   return gamma_.empty() ? v : v + wake_potential(f.centre);
 }
