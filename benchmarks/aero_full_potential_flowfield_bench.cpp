@@ -8,16 +8,25 @@
 //   BM_FullPotentialFlowfieldBatch/t    4,096 points per call on t threads
 //   BM_PanelSphereFlowfieldPoint, BM_PanelSphereFlowfieldBatch   the same with the panel field
 //   BM_FullPotentialFlowfieldBuild      solve + copy into the flowfield (the set-up)
+//   BM_VolumeSourceFieldLookup          the coupled method's volume part (volume_source_field.hpp):
+//                                       one velocity lookup in a 48³ box holding a Gaussian source
+//   BM_VolumePotentialAtPoint           the same point by volume_integral::potential_at (the
+//                                       closed-form near field + tricubic far part: its reference)
 // Items are points: items_per_second is points per second.
 // Measured (2-core build machine, shared, Release, fpflow helper): FP 53 ns a point, a batch of
 // 4,096 in 233 µs (1 thread) and 176 µs (2); the panel field 9.9 µs a point, 5.1 ms a batch (its
-// own threads: all cores); the FP set-up (cut cells, solve, copy) 184 ms.
+// own threads: all cores); the FP set-up (cut cells, solve, copy) 184 ms. The volume lookup
+// 106 ns a point against potential_at's 90 µs CPU (850×, the same accuracy on the blob of
+// tests/aero_full_potential/volume_source_field_test.cpp), lead, 2026-12-18.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <memory>
+#include <vector>
 
 #include "storesep/aero/full_potential/full_potential_flowfield.hpp"
+#include "storesep/aero/full_potential/volume_source_field.hpp"
 #include "storesep/aero/panel/panel_flowfield.hpp"
 #include "storesep/aero/panel/paneling.hpp"
 
@@ -110,5 +119,56 @@ void BM_FullPotentialFlowfieldBuild(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FullPotentialFlowfieldBuild)->Unit(benchmark::kMillisecond);
+
+struct volume_bench_case {
+  full_potential::cartesian_box box;
+  std::shared_ptr<const full_potential::volume_integral> integral;
+  std::vector<double> source, potential;
+  full_potential::volume_source_field field;
+  std::vector<Eigen::Vector3d> points;  // stretched = physical (β = 1)
+  volume_bench_case() {
+    box.cells = {48, 48, 48};
+    box.spacing = Eigen::Vector3d::Constant(2.0 / 48.0);
+    box.origin = Eigen::Vector3d::Constant(-1.0);
+    integral = std::make_shared<const full_potential::volume_integral>(box);
+    full_potential::volume_integral_workspace ws(*integral);
+    source.assign(box.cell_count(), 0.0);
+    potential.assign(box.cell_count(), 0.0);
+    for (int k = 0; k < 48; ++k)
+      for (int j = 0; j < 48; ++j)
+        for (int i = 0; i < 48; ++i) source[box.index(i, j, k)] = std::exp(-box.centre(i, j, k).squaredNorm() / 0.04);
+    integral->compute_cell_potential(source, potential, ws);
+    field = full_potential::volume_source_field(*integral, source, potential, 1.0);
+    for (int m = 0; m < 1024; ++m)
+      points.emplace_back(0.7 * std::sin(0.37 * m), 0.7 * std::cos(0.53 * m), 0.7 * std::sin(0.91 * m + 0.2));
+  }
+};
+
+const volume_bench_case& volume_case() {
+  static const volume_bench_case c;
+  return c;
+}
+
+void BM_VolumeSourceFieldLookup(benchmark::State& state) {
+  const volume_bench_case& c = volume_case();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(c.field.velocity(c.points[i]));
+    i = (i + 1) % c.points.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_VolumeSourceFieldLookup)->Unit(benchmark::kNanosecond);
+
+void BM_VolumePotentialAtPoint(benchmark::State& state) {
+  const volume_bench_case& c = volume_case();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(c.integral->potential_at(c.points[i], c.source, c.potential));
+    i = (i + 1) % c.points.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_VolumePotentialAtPoint)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

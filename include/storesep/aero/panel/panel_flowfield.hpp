@@ -115,6 +115,25 @@ class panel_flowfield {
     field_ = method_->cluster_field_of(*solution_);
   }
 
+  /// A solution of `method` computed elsewhere for the onset u∞(V, α, β) — the field–panel
+  /// coupling's (full_potential/field_panel_solver.hpp), whose sources answer the volume
+  /// field's velocity as well (full_potential/field_panel_flowfield.hpp adds that velocity).
+  /// @throws invalid_input for a null solver, a non-positive speed, non-finite angles or a
+  ///         solution whose sizes are not the method's.
+  panel_flowfield(std::shared_ptr<const panel_method> method, panel_solution solution, double airspeed, double alpha,
+                  double sideslip = 0.0)
+      : method_(std::move(method)), V_(airspeed), alpha_(alpha), beta_(sideslip) {
+    require(method_ != nullptr, "aero.flowfield", "null", "a panel_method of the aircraft");
+    require(std::isfinite(V_) && V_ > 0.0, "flight.airspeed", V_, "an airspeed > 0 m/s");
+    require(std::isfinite(alpha_) && std::isfinite(beta_), "flight.angle_of_attack", alpha_,
+            "finite incidence and sideslip");
+    require(solution.doublet.size() == static_cast<Eigen::Index>(method_->physical_panels().size()), "aero.flowfield.solution",
+            solution.doublet.size(), "one doublet per panel of the method");
+    u_inf_ = freestream_in_aircraft_axes(V_, alpha_, beta_);
+    solution_ = std::make_shared<const panel_solution>(std::move(solution));
+    field_ = method_->cluster_field_of(*solution_);
+  }
+
   /// Disturbance velocity at p_A [m], A axes [m/s].
   Eigen::Vector3d perturbation_velocity(const Eigen::Vector3d& p_A) const {
     Eigen::Matrix3Xd point(3, 1), out;
