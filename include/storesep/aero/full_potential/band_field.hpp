@@ -1,0 +1,241 @@
+#pragma once
+/// @file
+/// Issue 11 stage 2, "Coupling" (the design brief §1.3 and §5 stage 2): the field of report 000's
+/// coupled method. The full-potential finite volumes on the uniform box, with the body and its
+/// wakes as a band of Dirichlet cells whose total potential Φ comes from outside (the coupling
+/// driver evaluates the integral representation, panels + volume integral, R000 eq. 4), and the
+/// nonlinear field source G_nl = L_PG(Φ) − L_FP(Φ) that the driver feeds back (R000 eq. 12).
+///
+/// Why a Dirichlet band and not cut cells (field_solver.hpp): cut cells need the grid to resolve
+/// the body. A wing tip 0.1 m thick or a pylon 0.2 m thick (examples/cases/
+/// generic_store_release.json) needs h ≤ 0.05 m, millions of cells. Report 000's method does not:
+/// the surface panels carry the body, the field only holds the potential. So here every cell
+/// whose centre lies within `band_width` × h (h the largest physical cell edge) of any surface
+/// triangle (body panels and wake panels alike) is a band cell. The unknown cells are those
+/// reached from the box boundary by a flood fill through non-band cells; cells enclosed by a band
+/// are interior (excluded). Band cells next to an unknown cell are the Dirichlet cells.
+///  - No face of an unknown cell crosses a surface: the segment between the centres of two
+///    neighbours is at most h long, so if it met a triangle, the unknown end would lie within h
+///    ≤ band_width h of it (band_width ≥ 1 is required). So a Dirichlet cell's centre is a fluid
+///    point on the same side of a thin sheet as its unknown neighbours, at least
+///    (band_width − 1) h from every surface; there are no cut cells, no wake jump and no Kutta
+///    rows in the field: the jump and the Kutta condition live in the panels' values.
+///  - What is lost: G_nl = 0 in the band (one to two cell layers at the surface), so the
+///    nonlinearity of that layer is dropped from the integral representation. G_nl = O(M² φ'²/L)
+///    per unit volume, and the layer's volume is O(h S), so the potential it misses is
+///    O(M² q'² h) relative to the disturbance, first order in h (it vanishes as the grid is
+///    refined, and in linear flow). Near a supersonic pocket touching the wall it is the largest
+///    part of G_nl: the band must then be thin against the pocket (h ≪ pocket height).
+///
+/// Discretisation (the cut-cell solver's, field_solver.hpp; R000 eqs. 13–14): per unknown cell
+/// Σ_faces ρ̃_f A_f (Φ_nb − Φ_P)/d_f = 0, d_f the centre distance (h_d to a Dirichlet cell, h_d/2
+/// to the box face, whose Dirichlet value is given at the face centre). Face density: isentropic
+/// (isentropic_density.hpp) from the face speed, its normal part the face difference and the two
+/// tangential parts the mean of the unknown cells' centred velocities (each cell's mean of its two
+/// face differences in that direction); ρ̃ is Holst's per-direction upwind bias with ν from the
+/// upwind unknown cell (none when the upwind neighbour is a Dirichlet cell or the box).
+/// field_solver's loops are members, not free functions, so they are written again here (the
+/// same arithmetic; field_solver.hpp/.ipp untouched). Solve: Picard on ρ; each step solves the
+/// frozen-ρ operator (a weighted graph Laplacian with the Dirichlet rows eliminated: symmetric
+/// positive definite) by conjugate gradients preconditioned with the incomplete Cholesky of the
+/// solve's first operator, kept for that solve (as field_solver). The stop: |R|₂ ≤
+/// residual_drop × |R₀|₂, R₀ the residual of the freestream Φ = x in the unknowns with the
+/// current Dirichlet values (the disturbance those values impose; a fixed scale, so a warm start
+/// in the coupling loop is not asked to drop 1e-8 below an already small residual). Dirichlet
+/// values equal to x (no disturbance) fall back to the freestream flux of one x face.
+///
+/// Operators and G_nl (units and frames): the solver frame S, physical metres, U∞ = 1 along +x,
+/// Φ in m (U∞ = 1 units × m). The box is uniform in Göthert-stretched ξ = x/β (box_grid.hpp) with
+/// β = √(1 − M∞²) required, so the linear operator L_PG = β²∂_xx + ∂_yy + ∂_zz is the Laplacian in
+/// stretched coordinates: on the face stencil L_PG(Φ)_P = V⁻¹ Σ κ_f A_f (Φ_nb − Φ_P)/d_f with
+/// κ = β² on x faces and 1 on y, z faces (V, A, d physical; this is the 7-point Laplacian of
+/// spacing h in ξ), and L_FP(Φ)_P = V⁻¹ Σ ρ̃_f A_f (Φ_nb − Φ_P)/d_f. Linearised about the
+/// freestream, ρ_f (1 + φ_x) = 1 + β² φ_x + O(φ²) on an x face, so the discrete L_FP is the
+/// discrete L_PG + O(φ²) face by face, and G_nl = Σ (κ_f − ρ̃_f) A_f (Φ_nb − Φ_P)/(d_f V) is
+/// O(M² φ²) (each face's difference formed once: no cancellation of the large fluxes). ∇²_ξ φ =
+/// G_nl, so φ = ∭ G_nl K dV_ξ (volume_integral.hpp: K = −1/(4π r) in stretched coordinates, the
+/// same cell layout i + n_x (j + n_y k); a per-volume density, the same number in either frame).
+/// `nonlinear = false`: ρ̃ ≡ κ, the operator is L_PG exactly and G_nl ≡ 0.
+///
+/// Not built: symmetry planes (refused), parallel loops (`threads` is accepted and unused: every
+/// result is the serial one), the shock Mach number (shock_diagnostics.hpp works on field_solver).
+///
+/// Measured (tests/aero_full_potential/band_field_test.cpp, Release):
+///  - M 0, the unit sphere (1280 flat triangles) with the exact Dirichlet band, box ±2R: max
+///    |Φ − Φ_exact| over the unknowns 2.2e-3 / 9.9e-4 / 3.5e-4 at h = R/3, R/6, R/12 (over
+///    r ≥ 1.5R: 2.2e-3 / 7.5e-4 / 2.2e-4, ratios 2.9, 3.4): second order, approached from below
+///    since the unknowns reach closer to the sphere as h falls. 3 Picard iterations (the
+///    inexact CG), 97 CG iterations at R/12 (10⁵ unknowns).
+///  - The volume integral of the discrete L_PG of a Gaussian bump (M 0.5) returns the bump within
+///    4.0e-2 / 1.1e-2 of its peak at h = s/2.4, s/4.8: the 7-point stencil's (h²/12)∇²φ.
+///  - G_nl of a prescribed M 0.5 field against ρ[∇²φ − M²/a² ∇Φ·H∇Φ] of the exact field:
+///    9.8e-2 / 2.7e-2 of max |G| at h = s/2.4, s/4.8 (second order).
+///  - M 0.5, the incompressible sphere field as the band, R/6: 13 Picard iterations to the 1e-8
+///    drop (227 CG); the mass balance around the band closes to round-off.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/Sparse>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "storesep/aero/full_potential/box_grid.hpp"
+#include "storesep/aero/full_potential/isentropic_density.hpp"
+#include "storesep/core/config.hpp"
+#include "storesep/core/error.hpp"
+
+namespace storesep::aero::full_potential {
+
+struct band_field_settings {
+  double mach = 0.0;                ///< M∞ (subsonic); the grid's stretch must be √(1 − M∞²)
+  double gamma = 1.4;
+  density_bias bias{1.0, 0.95};     ///< Holst's C, M_c (field_solver's)
+  double band_width = 1.01;         ///< band half-width in cells of the largest physical edge (≥ 1)
+  bool nonlinear = true;            ///< false: ρ̃ ≡ κ, the operator is L_PG exactly (the linear limit)
+  int max_iterations = 100;         ///< Picard iterations per solve()
+  /// Stop at |R|₂ ≤ residual_drop |R₀|₂, R₀ the residual of Φ = x in the unknowns with the
+  /// current Dirichlet values (the file comment).
+  double residual_drop = 1e-8;
+  double linear_tolerance = 1e-3;   ///< η of each conjugate-gradient solve (relative)
+  int max_linear_iterations = 2000;
+  int threads = 1;                  ///< accepted, unused: the loops are serial
+  /// Refused above this many cell–triangle distance tests (the triangles' padded boxes).
+  double classification_budget = 5e8;
+
+  void validate(const std::string& path) const {
+    require(mach >= 0.0 && mach < 1.0, path + ".mach", mach, "in [0, 1) (a subsonic freestream)");
+    require(gamma > 1.0, path + ".gamma", gamma, "> 1");
+    require(bias.coefficient >= 0.0, path + ".bias.coefficient", bias.coefficient, ">= 0");
+    require(bias.switching_mach > 0.0, path + ".bias.switching_mach", bias.switching_mach, "> 0");
+    require(band_width >= 1.0 && band_width <= 8.0, path + ".band_width", band_width,
+            "in [1, 8] cells (at least 1: no unknown cell's face may cross a surface)");
+    require(max_iterations >= 1, path + ".max_iterations", max_iterations, ">= 1");
+    require(residual_drop > 0.0 && residual_drop < 1.0, path + ".residual_drop", residual_drop, "in (0, 1)");
+    require(linear_tolerance > 0.0 && linear_tolerance < 1.0, path + ".linear_tolerance", linear_tolerance, "in (0, 1)");
+    require(max_linear_iterations >= 1, path + ".max_linear_iterations", max_linear_iterations, ">= 1");
+    require(threads >= 1, path + ".threads", threads, ">= 1");
+    require(classification_budget > 0.0, path + ".classification_budget", classification_budget, "> 0");
+  }
+};
+
+struct band_field_diagnostics {
+  int iterations = 0;            ///< Picard iterations of the last solve()
+  int linear_iterations = 0;     ///< conjugate-gradient iterations of the last solve()
+  double residual_drop = 1.0;    ///< final |R|₂ / |R₀|₂
+  bool converged = false;
+  bool diverged = false;         ///< |R|₂ not finite, or above 1e6 |R₀|₂
+  double max_local_mach = 0.0;   ///< over the unknown cells' centred velocities
+  int supersonic_cells = 0;      ///< unknown cells with local Mach > 1
+};
+
+/// Net mass outflow through a closed surface of faces, and its inflow alone (its scale).
+struct band_mass_balance {
+  double net = 0.0, inflow = 0.0;
+};
+
+enum class band_cell_kind : unsigned char {
+  unknown,    ///< the field's unknowns
+  dirichlet,  ///< a band cell next to an unknown cell: Φ given
+  interior    ///< the rest: enclosed cells and band cells with no unknown neighbour
+};
+
+class band_field {
+ public:
+  using triangle = std::array<Eigen::Vector3d, 3>;
+
+  /// @param grid a uniform box with stretch √(1 − M∞²) and no symmetry planes
+  /// @param surfaces triangles in the solver frame S (physical metres; U∞ = 1 along +x_S), body
+  ///        and wake panels; they may reach outside the box (only the cells inside are marked)
+  /// @throws invalid_input (before any work) on bad settings, another stretch, a symmetry plane,
+  ///         a box over 2×10⁷ cells, a non-finite vertex, a classification over its budget; and
+  ///         after the classification when no cell is unknown.
+  STORESEP_DECL band_field(const box_grid& grid, const std::vector<triangle>& surfaces, const band_field_settings& settings);
+
+  /// Where Φ is needed (physical S coordinates): the Dirichlet cells' centres (increasing cell
+  /// index), then the box-face centres of the unknown cells' faces on the box boundary (by
+  /// direction x, y, z, then the face's index k, j, i). Fixed after construction.
+  const Eigen::Matrix3Xd& dirichlet_points() const { return points_; }
+  /// Φ at dirichlet_points(), same order (total, U∞ = 1 units × m). The first call also starts
+  /// the unknowns at the freestream Φ = x; later calls keep them (warm start).
+  /// @throws invalid_input on a wrong size or a non-finite value.
+  STORESEP_DECL void set_dirichlet_potentials(const Eigen::VectorXd& phi);
+  /// Φ of the unknown cells from a per-cell field (box layout; other cells ignored): a smooth
+  /// start, or a prescribed field for the operators below. Needs the Dirichlet values first.
+  STORESEP_DECL void set_unknown_potentials(const Eigen::VectorXd& cell_potential);
+  /// The nonlinear finite-volume solve on the unknowns (Picard, the settings' stop).
+  STORESEP_DECL band_field_diagnostics solve();
+
+  /// G_nl = L_PG(Φ) − L_FP(Φ) per box cell (volume_integral's layout and units, the file
+  /// comment) at the unknown cells, 0 elsewhere [1/m].
+  STORESEP_DECL void nonlinear_sources(Eigen::VectorXd& g) const;
+  /// L_PG(Φ) and L_FP(Φ) per box cell, the same stencil (0 off the unknown cells) [1/m].
+  STORESEP_DECL void linear_operator(Eigen::VectorXd& l) const;
+  STORESEP_DECL void field_operator(Eigen::VectorXd& l) const;
+
+  const box_grid& grid() const { return grid_; }
+  const band_field_settings& settings() const { return s_; }
+  band_cell_kind kind(int cell) const { return kind_[static_cast<std::size_t>(cell)]; }
+  int unknown_count() const { return static_cast<int>(unknown_cells_.size()); }
+  int dirichlet_count() const { return static_cast<int>(dirichlet_cells_.size()); }
+  int interior_count() const { return grid_.cell_count() - unknown_count() - dirichlet_count(); }
+  /// Cells whose centre is within band_width h of a surface (Dirichlet or not).
+  int band_count() const { return band_count_; }
+  /// Φ per box cell: the unknowns' and the Dirichlet cells' values, NaN at interior cells.
+  STORESEP_DECL Eigen::VectorXd cell_potential() const;
+  /// Centred velocity of an unknown cell (freestream units); NaN at other cells.
+  STORESEP_DECL Eigen::Vector3d velocity(int cell) const;
+  /// The net residual of the current field (net mass outflow per unknown cell [m²], unknown order).
+  const Eigen::VectorXd& residual() const { return residual_; }
+  /// Grid cell of unknown a.
+  int unknown_cell(int a) const { return unknown_cells_[static_cast<std::size_t>(a)]; }
+  /// Mass flux out of the faces around the grid cells [lo, hi) (index ranges per axis), over the
+  /// faces that have an unknown cell on one side.
+  STORESEP_DECL band_mass_balance mass_flux(const std::array<int, 3>& lo, const std::array<int, 3>& hi) const;
+  /// Net mass outflow of the Dirichlet cells into the unknown cells [m²].
+  STORESEP_DECL double dirichlet_outflow() const;
+
+ private:
+  struct face {
+    int lo = -1, hi = -1;       ///< unknown indices; −1: a Dirichlet value (cell or box face)
+    int value = -1;             ///< the Dirichlet value's index in points_ when lo or hi is −1
+    int cell_lo = -1, cell_hi = -1;  ///< grid cells; −1: the box face
+    int dir = 0;
+    double area = 0.0;          ///< A [m²]
+    double distance = 0.0;      ///< d [m]
+    double kappa = 1.0;         ///< L_PG's coefficient: β² on x faces
+    int upstream_lo = -1, upstream_hi = -1;  ///< the faces before lo / after hi along dir
+    int value_ll = -1, value_hh = -1, value_lh = -1, value_hl = -1;  ///< offsets into the matrix
+  };
+  STORESEP_DECL void evaluate();
+  STORESEP_DECL void assemble();
+  STORESEP_DECL int conjugate_gradient(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  STORESEP_DECL void require_values(const char* what) const;
+
+  box_grid grid_;
+  band_field_settings s_;
+  isentropic_gas gas_;
+  double beta_ = 1.0;
+  int band_count_ = 0;
+  std::vector<band_cell_kind> kind_;
+  std::vector<int> unknown_of_;                       ///< per cell: unknown index or −1
+  std::vector<int> unknown_cells_, dirichlet_cells_;  ///< grid cells
+  Eigen::Matrix3Xd points_;
+  std::vector<face> faces_;
+  std::vector<int> cell_faces_;  ///< 6 per unknown: low/high face per direction
+  Eigen::SparseMatrix<double> operator_;
+  Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>> preconditioner_;
+  Eigen::VectorXd phi_, values_, residual_;
+  std::vector<double> gradient_, rho_, rho_biased_, mach2_;
+  std::vector<Eigen::Vector3d> velocity_;
+  double reference_residual_ = 1.0;
+  bool has_values_ = false;
+};
+
+}  // namespace storesep::aero::full_potential
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/aero/full_potential/impl/band_field.ipp"
+#endif
