@@ -177,7 +177,7 @@ TEST_CASE("band field: the volume integral of the discrete L_PG of a bump return
   // stretched coordinates, volume_integral.hpp inverts the continuous one for a cell-constant
   // source; each errs by O(h²) ((h²/12) ∂⁴ and the cell-constant (h²/24) ∇²G), so
   // ∭ K L_PG(φ) dV_ξ = φ + O(h²), relative to max φ = 1
-  // (the bump's tail at the box faces, e^-22, is far below). The leading term is the 7-point
+  // (the bump's tail at the box faces ±5s, e^-12.5, is far below). The leading term is the 7-point
   // stencil's (h²/12) ∇²φ = (1/4)(h/s)² max φ at the centre: measured 0.23 and 0.26 (h/s)²
   // (4.0e-2, 1.1e-2 at h = s/2.4, s/4.8); asked below 0.35 (h/s)² and a ratio above 3.
   const std::vector<double> spacings = full_or_coarse(std::vector<double>{0.125, 0.0625}, std::vector<double>{0.25, 0.125});
@@ -185,7 +185,7 @@ TEST_CASE("band field: the volume integral of the discrete L_PG of a bump return
   for (double h : spacings) {
     band_field_settings s;
     s.mach = 0.5;
-    const box_grid grid = cube(2.0, h, 0.5);
+    const box_grid grid = cube(1.5, h, 0.5);
     band_field f(grid, {}, s);
     f.set_dirichlet_potentials(values_at(f, stretched_bump_total));
     Eigen::VectorXd cells(grid.cell_count());
@@ -239,7 +239,7 @@ TEST_CASE("band field: G_nl at M 0.5 against the plain formula of the nonlinear 
   for (double h : spacings) {
     band_field_settings s;
     s.mach = mach;
-    const box_grid grid = cube(2.0, h, mach);
+    const box_grid grid = cube(1.25, h, mach);  // G_nl is local: the box faces take the exact Φ
     band_field f(grid, {}, s);
     f.set_dirichlet_potentials(values_at(f, gaussian_total));
     Eigen::VectorXd cells(grid.cell_count());
@@ -272,7 +272,9 @@ TEST_CASE("band field: a thin plate splits no face, a closed sphere's inside is 
     // like a wake strip: no face of an unknown cell crosses it, unknowns on both sides.
     const box_grid grid = cube(2.0, h);
     const Eigen::Vector3d a(-1, -1, 0.03), b(5, -1, 0.03), c(5, 1, 0.03), d(-1, 1, 0.03);
-    band_field f(grid, {{a, b, c}, {a, c, d}}, band_field_settings{});
+    const Eigen::Vector3d far(1e15, 0, 0);  // a triangle far outside the box marks nothing
+    band_field f(grid, {{a, b, c}, {a, c, d}, {far, far + Eigen::Vector3d::UnitY(), far + Eigen::Vector3d::UnitZ()}},
+                 band_field_settings{});
     int crossings = 0, faces = 0, above = 0, below = 0, enclosed = 0;
     auto crosses = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
       if ((p.z() - 0.03) * (q.z() - 0.03) >= 0.0) return false;
@@ -392,6 +394,7 @@ TEST_CASE("band field: bad input is refused naming the key", "[band_field]") {
   half.upper = Eigen::Vector3d(2, 2, 2);
   half.symmetry_y = true;
   CHECK_THROWS_WITH(band_field(box_grid(half), sphere, band_field_settings{}), Catch::Contains("grid.symmetry_y"));
+  CHECK_THROWS_WITH(band_field(cube(1.0, 2.0 / 300.0), sphere, band_field_settings{}), Catch::Contains("at most 2e7 cells"));
   band_field_settings budget;
   budget.classification_budget = 100;
   CHECK_THROWS_WITH(band_field(cube(2.0, 0.25), sphere, budget), Catch::Contains("band_field.classification_budget"));

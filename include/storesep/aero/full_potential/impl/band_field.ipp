@@ -78,9 +78,10 @@ STORESEP_DECL band_field::band_field(const box_grid& grid, const std::vector<tri
       // Centres origin + (i + ½) h_d within [lo, hi].
       const double a = std::ceil((lo[d] - origin[d]) / h[d] - 0.5), b = std::floor((hi[d] - origin[d]) / h[d] - 0.5);
       const double first = std::max(a, 0.0), last = std::min(b, grid.count(d) - 1.0);
-      ranges[t][static_cast<std::size_t>(d)] = static_cast<int>(first);
-      ranges[t][static_cast<std::size_t>(d + 3)] = last >= first ? static_cast<int>(last) : -1;
-      count *= std::max(0.0, last - first + 1.0);
+      const bool hit = last >= first;  // (cast only then: a far triangle's indices overflow int)
+      ranges[t][static_cast<std::size_t>(d)] = hit ? static_cast<int>(first) : 0;
+      ranges[t][static_cast<std::size_t>(d + 3)] = hit ? static_cast<int>(last) : -1;
+      count *= hit ? last - first + 1.0 : 0.0;
     }
     tests += count;
   }
