@@ -21,11 +21,16 @@
 ///    (band_width − 1) h from every surface; there are no cut cells, no wake jump and no Kutta
 ///    rows in the field: the jump and the Kutta condition live in the panels' values.
 ///  - What is lost: G_nl = 0 in the band (one to two cell layers at the surface), so the
-///    nonlinearity of that layer is dropped from the integral representation. G_nl = O(M² φ'²/L)
-///    per unit volume, and the layer's volume is O(h S), so the potential it misses is
-///    O(M² q'² h) relative to the disturbance, first order in h (it vanishes as the grid is
-///    refined, and in linear flow). Near a supersonic pocket touching the wall it is the largest
-///    part of G_nl: the band must then be thin against the pocket (h ≪ pocket height).
+///    nonlinearity of that layer is dropped from the integral representation. G_nl ≈ M² q'²/L
+///    (q' the perturbation speed, L the body's length scale) over a layer of volume ≈ 2 h S, so
+///    the potential it misses, ≈ G_nl h S/L, is O(M² q' h/L) of the disturbance potential q' L:
+///    first order in h, zero in linear flow. Near a supersonic pocket on the wall it is the
+///    largest part of G_nl: the band must then be thin against the pocket (h ≪ its height).
+///  - For the driver: a Dirichlet cell's centre can be as close as (band_width − 1) h to a
+///    panel (0.01 h by default), so its near-field quadrature must hold that close (or raise
+///    band_width: 1.5 keeps the points 0.5 h off every panel, at a thicker band).
+///  - Memory: about 0.6 kB a cell (measured: 76 MB at 1.1×10⁵ cells), so the 2×10⁷-cell guard
+///    is about 12 GB.
 ///
 /// Discretisation (the cut-cell solver's, field_solver.hpp; R000 eqs. 13–14): per unknown cell
 /// Σ_faces ρ̃_f A_f (Φ_nb − Φ_P)/d_f = 0, d_f the centre distance (h_d to a Dirichlet cell, h_d/2
@@ -41,8 +46,8 @@
 /// solve's first operator, kept for that solve (as field_solver). The stop: |R|₂ ≤
 /// residual_drop × |R₀|₂, R₀ the residual of the freestream Φ = x in the unknowns with the
 /// current Dirichlet values (the disturbance those values impose; a fixed scale, so a warm start
-/// in the coupling loop is not asked to drop 1e-8 below an already small residual). Dirichlet
-/// values equal to x (no disturbance) fall back to the freestream flux of one x face.
+/// in the coupling loop is not asked to drop 1e-8 below an already small residual), plus 1e-4
+/// of one x face's freestream flux, so that undisturbed values (Φ = x) stop at round-off.
 ///
 /// Operators and G_nl (units and frames): the solver frame S, physical metres, U∞ = 1 along +x,
 /// Φ in m (U∞ = 1 units × m). The box is uniform in Göthert-stretched ξ = x/β (box_grid.hpp) with
