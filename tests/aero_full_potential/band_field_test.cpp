@@ -120,6 +120,42 @@ TEST_CASE("band field: the unit sphere at M 0 with the exact Dirichlet band conv
   if (!coarse_under_sanitizers) CHECK(outer_errors[1] / outer_errors[2] > 3.0);
 }
 
+/// Φ = x + ξ/(2ρ³), ρ = |(ξ, y, z)|, ξ = x/β at M 0.5: harmonic in stretched coordinates, so an
+/// exact solution of L_PG(Φ) = 0 (the Göthert-stretched unit sphere's dipole).
+double stretched_dipole(const Eigen::Vector3d& p) {
+  const Eigen::Vector3d xi(p.x() / 0.86602540378443865, p.y(), p.z());
+  return p.x() + 0.5 * xi.x() / std::pow(xi.norm(), 3);
+}
+
+TEST_CASE("band field: the linear limit at M 0.5 solves L_PG (the stretched sphere's dipole)",
+          "[band_field][coarse_under_sanitizers]") {
+  // nonlinear = false: the operator is the 7-point Laplacian in ξ = x/β, so the same problem
+  // as the M 0 sphere in stretched coordinates: the error is that case's O(h²) (measured at
+  // R/6: 9.91e-4 at M 0, here 9.94e-4; the band, marked by physical distance, differs a
+  // little). Asked below 0.1 h² (M 0: 0.02-0.05 h²); a wrong x coefficient errs by O(M² φ) ≈ 0.1.
+  band_field_settings s;
+  s.mach = 0.5;
+  s.nonlinear = false;
+  const int n = full_or_coarse(6, 3);
+  const box_grid grid = cube(2.0, 1.0 / n, 0.5);
+  triangles body = icosphere(3);
+  for (auto& tr : body)
+    for (auto& p : tr) p.x() *= grid.stretch();  // the unit sphere of ξ, physical
+  band_field f(grid, body, s);
+  f.set_dirichlet_potentials(values_at(f, stretched_dipole));
+  const band_field_diagnostics d = f.solve();
+  REQUIRE(d.converged);
+  const Eigen::VectorXd phi = f.cell_potential();
+  double error = 0.0;
+  for (int a = 0; a < f.unknown_count(); ++a) {
+    const int c = f.unknown_cell(a);
+    error = std::max(error, std::abs(phi[c] - stretched_dipole(centre_of(grid, c))));
+  }
+  INFO("h = R/" << n << ": max |Φ − Φ_exact| = " << error << ", " << d.iterations << " Picard iterations");
+  CHECK(error < 0.1 / (n * n));
+  CHECK(error > 0.0);
+}
+
 TEST_CASE("band field: G_nl vanishes to round-off in the linear limits", "[band_field]") {
   // nonlinear = false: ρ̃ ≡ κ face by face, so L_PG − L_FP is exactly 0 for any field; at M 0
   // with the density on, ρ = 1 exactly (the bracket is 1 + 0) and κ = β² = 1: 0 again.

@@ -71,6 +71,8 @@
 ///    r ≥ 1.5R: 2.2e-3 / 7.5e-4 / 2.2e-4, ratios 2.9, 3.4): second order, approached from below
 ///    since the unknowns reach closer to the sphere as h falls. 3 Picard iterations (the
 ///    inexact CG), 97 CG iterations at R/12 (10⁵ unknowns).
+///  - nonlinear = false at M 0.5, the Göthert-stretched sphere's dipole as the band, R/6:
+///    9.94e-4 (the M 0 sphere's 9.91e-4: the same problem in stretched coordinates).
 ///  - The volume integral of the discrete L_PG of a Gaussian bump (M 0.5) returns the bump within
 ///    4.0e-2 / 1.1e-2 of its peak at h = s/2.4, s/4.8: the 7-point stencil's (h²/12)∇²φ.
 ///  - G_nl of a prescribed M 0.5 field against ρ[∇²φ − M²/a² ∇Φ·H∇Φ] of the exact field:
