@@ -8,14 +8,17 @@
 // (the finer levels and the ONERA M6: "[fplift_slow]").
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "aero_panel/wing_references.hpp"
+#include "storesep/aero/full_potential/continuation.hpp"
 #include "storesep/aero/full_potential/field_solver.hpp"
 #include "storesep/aero/full_potential/implicit_wing.hpp"
+#include "storesep/aero/full_potential/shock_diagnostics.hpp"
 #include "storesep/core/error.hpp"
 #include "storesep/core/units.hpp"
 #include "support/coarse_settings.hpp"
@@ -34,11 +37,14 @@ struct wing_case {
   int cells_per_chord = 8;
   double widen = 1.0;  ///< the box's y and z reach beyond the wing, × 1.5 root chords
   bool extrapolated = false;
+  bool newton = false;  ///< field_solver's Newton mode instead of Picard
 };
 
 struct wing_result {
   double cl_circulation = 0.0, cl_pressure = 0.0, kutta = 0.0;
   int iterations = 0, linear_iterations = 0, unknowns = 0, columns = 0;
+  int krylov_iterations = 0, residual_evaluations = 0;
+  double seconds = 0.0;
   bool converged = false;
   std::vector<double> y, gamma;
 };
@@ -80,9 +86,14 @@ wing_result solve_wing(const wing_case& c) {
   s.mach = c.mach;
   s.wake = wing.wake();
   s.kutta_extrapolated = c.extrapolated;
+  s.newton.enabled = c.newton;
   field_solver solver(cells, s);
+  const auto t0 = std::chrono::steady_clock::now();
   const auto d = solver.solve();
   wing_result r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.krylov_iterations = d.krylov_iterations;
+  r.residual_evaluations = d.residual_evaluations;
   r.cl_circulation = 2.0 * solver.circulation_integral() / wing.half_area();
   r.cl_pressure = solver.pressure_force().z() / wing.half_area();
   r.kutta = d.kutta_residual;
@@ -354,6 +365,93 @@ TEST_CASE("fplift: ONERA M6 Mach continuation toward M 0.8395 (reports where Pic
               << " Picard, max Mach " << d.max_local_mach << ", supersonic cells " << d.supersonic_cells);
     CHECK(d.converged);
   }
+}
+
+TEST_CASE("fpnewton: AR 5 wing at M 0.5 (coarse): Newton and Picard give the same loads, Newton in fewer outer iterations",
+          "[aero_full_potential][fpnewton][coarse_under_sanitizers]") {
+  // c/6 (c/4 under the sanitizers), α 2°, stretch M 0.5, from the freestream. The state of the
+  // Newton mode is (Φ, Γ_j), its residual the mass rows and the Kutta rows Picard converges, so
+  // both land on one discrete solution, apart by their stopping residuals (the 1e-8 drop).
+  // Measured: see the WARN line. Asserted: both converged, C_L (circulation and pressure) within
+  // 1e-6 relative, every Γ_j within 1e-6 of max Γ; Newton in fewer outer iterations.
+  wing_case c;
+  c.cells_per_chord = coarse_level;
+  c.mach = c.stretch_mach = 0.5;
+  wing_case n = c;
+  n.newton = true;
+  const auto p = solve_wing(c), q = solve_wing(n);
+  double scale = 0.0, worst = 0.0;
+  for (std::size_t j = 0; j < p.gamma.size(); ++j) {
+    scale = std::max(scale, std::abs(p.gamma[j]));
+    worst = std::max(worst, std::abs(p.gamma[j] - q.gamma[j]));
+  }
+  WARN("AR 5 c/" << c.cells_per_chord << " M 0.5: Picard C_L " << p.cl_circulation << " (pressure " << p.cl_pressure << "), "
+                 << p.iterations << " iterations, " << p.linear_iterations << " CG, " << p.seconds << " s; Newton C_L "
+                 << q.cl_circulation << " (pressure " << q.cl_pressure << "), " << q.iterations << " steps, "
+                 << q.krylov_iterations << " FGMRES, " << q.residual_evaluations << " R, " << q.linear_iterations << " CG, "
+                 << q.seconds << " s; max |dGamma|/max Gamma " << worst / scale);
+  REQUIRE(p.converged);
+  REQUIRE(q.converged);
+  CHECK(q.cl_circulation == Approx(p.cl_circulation).epsilon(1e-6));
+  CHECK(q.cl_pressure == Approx(p.cl_pressure).epsilon(1e-6));
+  CHECK(worst <= 1e-6 * scale);
+  CHECK(q.kutta < 1e-10);
+  CHECK(q.iterations < p.iterations);
+}
+
+TEST_CASE("fpnewton: ONERA M6 at M 0.8395, alpha 3.06 deg by Newton-Krylov from Picard's M 0.76",
+          "[.slow][fpnewton_slow]") {
+  // AGARD AR-138's case: c_r/8, the box stretched for M 0.8395, residual drop 1e-6. Picard (the
+  // [fplift_slow] case above) to M 0.76, then the Newton mode continued to 0.8395 with
+  // continue_to (continuation.hpp, unchanged: it counts Newton steps as its iterations) at the
+  // bias (2, 0.90). Measured: see the WARN lines.
+  wing_case c = onera_m6();
+  c.stretch_mach = 0.8395;
+  const implicit_wing wing(planform(c));
+  const cut_cells cells(box_grid(half_box(c)), wing.body());
+  field_solver_settings s;
+  s.mach = 0.5;
+  s.wake = wing.wake();
+  s.residual_drop = 1e-6;
+  s.max_iterations = 80;
+  field_solver solver(cells, s);
+  const density_bias transonic{2.0, 0.90};
+  auto t0 = std::chrono::steady_clock::now();
+  for (double mach : {0.5, 0.7, 0.76}) {
+    solver.set_conditions(mach, mach > 0.75 ? transonic : density_bias{1.0, 0.95});
+    const auto d = solver.solve();
+    WARN("M " << mach << " (Picard): C_L " << 2.0 * solver.circulation_integral() / wing.half_area() << ", " << d.iterations
+              << " iterations, max Mach " << d.max_local_mach << ", supersonic cells " << d.supersonic_cells);
+    REQUIRE(d.converged);
+  }
+  const double picard_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  field_newton_settings on;
+  on.enabled = true;
+  solver.set_newton(on);
+  continuation_settings cs;
+  cs.start_mach = 0.76;
+  cs.initial_step = 0.04;
+  cs.min_step = 0.005;
+  cs.max_step = 0.08;
+  cs.fast_iterations = 8;
+  cs.max_iterations = 200;
+  t0 = std::chrono::steady_clock::now();
+  const auto result = continue_to(solver, 0.8395, transonic, cs);
+  const double newton_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& st : result.steps)
+    WARN("Newton M " << st.mach << ": " << st.iterations << " steps, " << (st.converged ? "converged" : "failed") << ", drop "
+                     << st.residual_drop);
+  const auto shock = shock_diagnostics(solver);
+  const double cl = 2.0 * solver.circulation_integral() / wing.half_area();
+  const double cl_pressure = solver.pressure_force().z() / wing.half_area();
+  const auto& d = result.diagnostics;
+  WARN("ONERA M6 c_r/8, " << result.describe() << ": C_L " << cl << " (pressure " << cl_pressure << "), last solve "
+                          << d.iterations << " Newton steps, " << d.krylov_iterations << " FGMRES, " << d.residual_evaluations
+                          << " R, drop " << d.residual_drop << "; max local Mach " << shock.max_local_mach << ", shock Mach "
+                          << shock.shock_mach << " at x " << shock.shock_point.x() << " y " << shock.shock_point.y()
+                          << ", supersonic cells " << shock.supersonic_cells << "; " << solver.unknowns() << " cells; Picard "
+                          << picard_seconds << " s, Newton " << newton_seconds << " s");
+  REQUIRE(result.converged());
 }
 
 TEST_CASE("fplift: rectangular and swept wings on the finer grids", "[.slow][fplift_slow]") {

@@ -101,8 +101,30 @@
 #include "storesep/aero/full_potential/wake_sheet.hpp"
 #include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
+#include "storesep/core/newton_krylov.hpp"
 
 namespace storesep::aero::full_potential {
+
+/// The Newton mode of `field_solver::solve()` (see "Newton" in the file comment).
+struct field_newton_settings {
+  bool enabled = false;                  ///< false: Picard (every earlier result unchanged)
+  double preconditioner_tolerance = 1e-2;  ///< η of the CG inside each preconditioner application
+  /// The JFNK's own budget and tolerances (the stop is the field solver's: `residual_drop` and
+  /// the Kutta rows, the same as Picard's).
+  newton_krylov_settings krylov = [] {
+    newton_krylov_settings k;
+    k.max_iterations = 30;
+    k.restart = 30;
+    k.max_linear_iterations = 60;
+    return k;
+  }();
+
+  void validate(const std::string& path) const {
+    require(preconditioner_tolerance > 0.0 && preconditioner_tolerance < 1.0, path + ".preconditioner_tolerance",
+            preconditioner_tolerance, "in (0, 1)");
+    krylov.validate(path + ".krylov");
+  }
+};
 
 struct field_solver_settings {
   double mach = 0.0;                ///< M∞ (subsonic)
@@ -131,6 +153,8 @@ struct field_solver_settings {
   /// Kutta from the potentials' difference extrapolated linearly to the trailing edge from the
   /// last two chord columns, instead of the last column's difference.
   bool kutta_extrapolated = false;
+  /// Newton–Krylov instead of Picard (default off).
+  field_newton_settings newton;
 
   void validate(const std::string& path) const {
     require(mach >= 0.0 && mach < 1.0, path + ".mach", mach, "in [0, 1) (a subsonic freestream)");
@@ -145,6 +169,7 @@ struct field_solver_settings {
     require(divergence_factor == 0.0 || divergence_factor > 1.0, path + ".divergence_factor", divergence_factor,
             "0 (off) or > 1");
     if (wake) wake->validate(path + ".wake");
+    newton.validate(path + ".newton");
     require(!(wake && boundary_potentials), path + ".boundary_potentials", "given",
             "absent for a lifting body (a wake's jump on the box faces needs the panel coupling, not built yet)");
   }
@@ -166,6 +191,11 @@ struct field_diagnostics {
   double max_surface_mach = 0.0; ///< over the cut cells' wall velocities
   Eigen::Vector3d dipole = Eigen::Vector3d::Zero();  ///< the far field's moment (stretched) [m³]
   double kutta_residual = 0.0;   ///< max |Γ − (Φ_u − Φ_l)| over the span columns [m] (lifting)
+  // The Newton mode (`iterations` counts its Newton steps; `linear_iterations` the CG of its
+  // preconditioner and of the jump responses).
+  int krylov_iterations = 0;     ///< FGMRES iterations of the last solve()
+  int residual_evaluations = 0;  ///< evaluations of R (Jacobian–vector products, line search)
+  std::string newton_status;     ///< newton_krylov's status (empty: Picard)
 };
 
 /// The flow at one cut cell's wall point.
@@ -186,8 +216,14 @@ class field_solver {
 
   /// Changes M∞ and the bias keeping the current field (continuation, a Mach sweep).
   STORESEP_DECL void set_conditions(double mach, density_bias bias);
-  /// Picard iterations from the current field to the settings' stop.
+  /// Picard iterations (or Newton steps, `settings().newton`) from the current field to the
+  /// settings' stop.
   STORESEP_DECL field_diagnostics solve();
+  /// Switches the Newton mode on or off keeping the field (a Picard start, then Newton).
+  void set_newton(const field_newton_settings& newton) {
+    newton.validate("field_solver.newton");
+    s_.newton = newton;
+  }
   /// The wall flow at every cut control volume (cut_cells::walls() order).
   STORESEP_DECL std::vector<surface_sample> surface() const;
   /// Mass flux out of the faces around the grid cells [lo, hi) (index ranges per axis; the
@@ -254,7 +290,9 @@ class field_solver {
   STORESEP_DECL void evaluate();
   STORESEP_DECL void assemble();
   STORESEP_DECL Eigen::Vector3d measured_moment() const;
-  STORESEP_DECL int conjugate_gradient(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  STORESEP_DECL int conjugate_gradient(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) const;
+  STORESEP_DECL field_diagnostics solve_newton();
+  STORESEP_DECL void field_figures(field_diagnostics& out) const;
   STORESEP_DECL double boundary_value(const face& f) const;
   STORESEP_DECL void setup_wake();
   STORESEP_DECL double wake_potential(const Eigen::Vector3d& p) const;

@@ -384,9 +384,9 @@ STORESEP_DECL Eigen::Vector3d field_solver::measured_moment() const {
 // Preconditioned CG written out, not Eigen::ConjugateGradient: that one recomputes its
 // preconditioner from each matrix it is given, and this solve keeps the first iteration's
 // incomplete Cholesky for every later frozen-density operator (field_solver.hpp).
-STORESEP_DECL int field_solver::conjugate_gradient(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+STORESEP_DECL int field_solver::conjugate_gradient(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) const {
   x = Eigen::VectorXd::Zero(b.size());
-  const double target = s_.linear_tolerance * b.norm();
+  const double target = tolerance * b.norm();
   if (target == 0.0) return 0;
   Eigen::VectorXd r = b, z = preconditioner_.solve(r), p = z, ap(b.size());
   double rz = r.dot(z);
@@ -440,7 +440,7 @@ STORESEP_DECL void field_solver::factor_jump_response() {
   jump_response_.resize(na, nc);
   Eigen::VectorXd x;
   for (Eigen::Index j = 0; j < nc; ++j) {
-    linear_iterations_ += conjugate_gradient(b[static_cast<std::size_t>(j)], x);
+    linear_iterations_ += conjugate_gradient(b[static_cast<std::size_t>(j)], x, s_.linear_tolerance);
     jump_response_.col(j) = x;
   }
   schur_ = Eigen::MatrixXd::Identity(nc, nc);
@@ -452,6 +452,7 @@ STORESEP_DECL void field_solver::factor_jump_response() {
 }
 
 STORESEP_DECL field_diagnostics field_solver::solve() {
+  if (s_.newton.enabled) return solve_newton();
   field_diagnostics out;
   if (s_.dipole_far_field) far_.moment = measured_moment();
   evaluate();
@@ -474,7 +475,7 @@ STORESEP_DECL field_diagnostics field_solver::solve() {
               "a positive definite frozen-density operator");
       if (!gamma_.empty()) factor_jump_response();
     }
-    linear_iterations_ += conjugate_gradient(residual_, step);
+    linear_iterations_ += conjugate_gradient(residual_, step, s_.linear_tolerance);
     if (!gamma_.empty()) {  // the Γ step from the Schur complement: S δΓ = C δΦ₀ − K
       const auto nc = static_cast<Eigen::Index>(gamma_.size());
       Eigen::VectorXd rhs(nc);
@@ -504,6 +505,11 @@ STORESEP_DECL field_diagnostics field_solver::solve() {
   if (!std::isfinite(norm)) out.diverged = true;
   out.linear_iterations = linear_iterations_;
   out.residual_drop = norm / reference_residual_;
+  field_figures(out);
+  return out;
+}
+
+STORESEP_DECL void field_solver::field_figures(field_diagnostics& out) const {
   out.dipole = far_.moment;
   for (std::size_t a = 0; a < mach2_.size(); ++a) {
     const double mach = std::sqrt(mach2_[a]);
@@ -512,6 +518,80 @@ STORESEP_DECL field_diagnostics field_solver::solve() {
     if (mach > 1.0) ++out.supersonic_cells;
   }
   for (const auto& p : surface()) out.max_surface_mach = std::max(out.max_surface_mach, p.local_mach);
+}
+
+// The Newton mode (field_solver.hpp "Newton"): x = (Φ, Γ), R(x) = (the mass residuals, h_x h_y/h_z
+// × the Kutta residuals) with the dipole measured from x inside R, Picard's linear step as the
+// preconditioner, core/newton_krylov.hpp for the rest.
+STORESEP_DECL field_diagnostics field_solver::solve_newton() {
+  field_diagnostics out;
+  const auto na = static_cast<Eigen::Index>(unknowns());
+  const auto nc = static_cast<Eigen::Index>(gamma_.size());
+  const Eigen::Vector3d h = cells_.grid().spacing();
+  const double kutta_weight = h.x() * h.y() / h.z();  // a full z face's a A/d: a mass row's scale per unit Φ
+  const double kutta_tolerance = 1e3 * s_.residual_drop * h.maxCoeff();
+  const double mass_target = s_.residual_drop * reference_residual_;
+  Eigen::VectorXd x(na + nc);
+  x.head(na) = phi_;
+  for (Eigen::Index j = 0; j < nc; ++j) x[na + j] = gamma_[static_cast<std::size_t>(j)];
+  auto residual = [&](const Eigen::VectorXd& v) {
+    phi_ = v.head(na);
+    for (Eigen::Index j = 0; j < nc; ++j) gamma_[static_cast<std::size_t>(j)] = v[na + j];
+    if (s_.dipole_far_field) far_.moment = measured_moment();
+    evaluate();
+    Eigen::VectorXd r(na + nc);
+    r.head(na) = residual_;
+    for (Eigen::Index j = 0; j < nc; ++j) r[na + j] = kutta_weight * kutta_[static_cast<std::size_t>(j)];
+    return r;
+  };
+  // z ≈ J⁻¹ v with Picard's J_P = [−L, B; −C, I]: y = −L⁻¹ v_Φ, S z_Γ = v_Γ + C y, z_Φ = y + W z_Γ.
+  auto precondition = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd y;
+    linear_iterations_ += conjugate_gradient(v.head(na), y, s_.newton.preconditioner_tolerance);
+    y = -y;
+    Eigen::VectorXd z(na + nc);
+    if (nc > 0) {
+      Eigen::VectorXd rhs(nc);
+      for (Eigen::Index j = 0; j < nc; ++j) rhs[j] = v[na + j] / kutta_weight + kutta_jump(y, static_cast<std::size_t>(j));
+      const Eigen::VectorXd dg = schur_lu_.solve(rhs);
+      y.noalias() += jump_response_ * dg;
+      z.tail(nc) = dg;
+    }
+    z.head(na) = y;
+    return z;
+  };
+  bool first = true;
+  newton_krylov_hooks hooks;
+  hooks.update = [&](const Eigen::VectorXd&, const Eigen::VectorXd&) {  // the density of x (the last R)
+    assemble();
+    if (!first) return;
+    first = false;
+    preconditioner_.compute(operator_);
+    require(preconditioner_.info() == Eigen::Success, "field_solver", "incomplete Cholesky failed",
+            "a positive definite frozen-density operator");
+    if (nc > 0) factor_jump_response();
+  };
+  hooks.converged = [&](const Eigen::VectorXd&, const Eigen::VectorXd& r) {
+    if (!(r.head(na).norm() <= mass_target)) return false;
+    for (Eigen::Index j = 0; j < nc; ++j)
+      if (!(std::abs(r[na + j]) <= kutta_weight * kutta_tolerance)) return false;
+    return true;
+  };
+  newton_krylov_settings krylov = s_.newton.krylov;
+  krylov.tolerance = 0.0;  // the stop is the predicate's
+  const newton_krylov_result result = newton_krylov(residual, precondition, x, krylov, hooks);
+  // The last call of R was at x: the solver's state is x's.
+  const double norm = residual_.norm();
+  out.iterations = result.iterations;
+  out.krylov_iterations = result.linear_iterations;
+  out.residual_evaluations = result.residual_evaluations;
+  out.newton_status = to_string(result.status);
+  out.converged = result.converged();
+  out.diverged = result.status == newton_krylov_status::non_finite || !std::isfinite(norm);
+  for (double k : kutta_) out.kutta_residual = std::max(out.kutta_residual, std::abs(k));
+  out.linear_iterations = linear_iterations_;
+  out.residual_drop = norm / reference_residual_;
+  field_figures(out);
   return out;
 }
 
