@@ -5,7 +5,8 @@
 // (tests/aero_panel/wing_references.hpp, itself checked against Helmbold/DATCOM and Kinner in
 // tests/aero_aircraft/vortex_lattice_test.cpp), its Prandtl–Glauert rule, mirror symmetry.
 // Reproduce the figures: build/tests/storesep_aero_full_potential_tests "[fplift]" -s
-// (the finer levels and the ONERA M6: "[fplift_slow]").
+// (the finer levels and the ONERA M6: "[fplift_slow]"; the Newton mode: "[fpnewton]" and, the
+// ONERA M6 at M 0.8395, "[fpnewton_slow]").
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -346,8 +347,8 @@ TEST_CASE("fplift: ONERA M6 Mach continuation toward M 0.8395 (reports where Pic
   // Mach 1.03), 0.76 0.1962 (62, 31 cells, 1.11). Beyond (a scratch driver, the same solver, 80
   // iterations a stage): 0.80 stalls at a 3e-5 drop (87 cells, max Mach 1.20), 0.82 at 4e-3,
   // and 0.8395 diverges: the lagged density of Picard drops the
-  // hyperbolic part of the operator (the 2-D prototype's finding, field_solver.hpp). The
-  // published inviscid C_L 0.27–0.32 at M 0.8395 is therefore not asserted (weaker than asked).
+  // hyperbolic part of the operator (the 2-D prototype's finding, field_solver.hpp). The Newton
+  // mode reaches M 0.8395 from here: the [fpnewton_slow] cases below.
   wing_case c = onera_m6();
   c.stretch_mach = 0.8395;
   const implicit_wing wing(planform(c));
@@ -399,59 +400,96 @@ TEST_CASE("fpnewton: AR 5 wing at M 0.5 (coarse): Newton and Picard give the sam
   CHECK(q.iterations < p.iterations);
 }
 
-TEST_CASE("fpnewton: ONERA M6 at M 0.8395, alpha 3.06 deg by Newton-Krylov from Picard's M 0.76",
-          "[.slow][fpnewton_slow]") {
-  // AGARD AR-138's case: c_r/8, the box stretched for M 0.8395, residual drop 1e-6. Picard (the
-  // [fplift_slow] case above) to M 0.76, then the Newton mode continued to 0.8395 with
-  // continue_to (continuation.hpp, unchanged: it counts Newton steps as its iterations) at the
-  // bias (2, 0.90). Measured: see the WARN lines.
+/// The ONERA M6 at M 0.8395 (residual drop 1e-6, box stretched for M 0.8395): Picard at each of
+/// `picard_machs` in turn, then the Newton mode continued from the last of them to 0.8395 with
+/// continue_to (continuation.hpp, unchanged: it counts Newton steps as its iterations) at the
+/// bias (2, 0.90) above M 0.75 (the [fplift_slow] case's).
+struct m6_result {
+  double cl = 0.0, cl_pressure = 0.0, picard_seconds = 0.0, newton_seconds = 0.0;
+  double cl_start = 0.0;  ///< C_L at the first Picard Mach
+  continuation_result continuation;
+  shock_report shock;
+  int unknowns = 0;
+};
+m6_result onera_m6_newton(int cells_per_chord, const std::vector<double>& picard_machs) {
   wing_case c = onera_m6();
   c.stretch_mach = 0.8395;
+  c.cells_per_chord = cells_per_chord;
   const implicit_wing wing(planform(c));
   const cut_cells cells(box_grid(half_box(c)), wing.body());
   field_solver_settings s;
-  s.mach = 0.5;
+  s.mach = picard_machs.front();
   s.wake = wing.wake();
   s.residual_drop = 1e-6;
   s.max_iterations = 80;
   field_solver solver(cells, s);
   const density_bias transonic{2.0, 0.90};
+  m6_result out;
   auto t0 = std::chrono::steady_clock::now();
-  for (double mach : {0.5, 0.7, 0.76}) {
+  for (double mach : picard_machs) {
     solver.set_conditions(mach, mach > 0.75 ? transonic : density_bias{1.0, 0.95});
     const auto d = solver.solve();
-    WARN("M " << mach << " (Picard): C_L " << 2.0 * solver.circulation_integral() / wing.half_area() << ", " << d.iterations
-              << " iterations, max Mach " << d.max_local_mach << ", supersonic cells " << d.supersonic_cells);
+    WARN("c_r/" << cells_per_chord << " M " << mach << " (Picard): C_L " << 2.0 * solver.circulation_integral() / wing.half_area()
+                << ", " << d.iterations << " iterations, max Mach " << d.max_local_mach << ", supersonic cells "
+                << d.supersonic_cells);
     REQUIRE(d.converged);
+    if (mach == picard_machs.front()) out.cl_start = 2.0 * solver.circulation_integral() / wing.half_area();
   }
-  const double picard_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.picard_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   field_newton_settings on;
   on.enabled = true;
   solver.set_newton(on);
   continuation_settings cs;
-  cs.start_mach = 0.76;
+  cs.start_mach = picard_machs.back();
   cs.initial_step = 0.04;
   cs.min_step = 0.005;
   cs.max_step = 0.08;
   cs.fast_iterations = 8;
   cs.max_iterations = 200;
   t0 = std::chrono::steady_clock::now();
-  const auto result = continue_to(solver, 0.8395, transonic, cs);
-  const double newton_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (const auto& st : result.steps)
-    WARN("Newton M " << st.mach << ": " << st.iterations << " steps, " << (st.converged ? "converged" : "failed") << ", drop "
-                     << st.residual_drop);
-  const auto shock = shock_diagnostics(solver);
-  const double cl = 2.0 * solver.circulation_integral() / wing.half_area();
-  const double cl_pressure = solver.pressure_force().z() / wing.half_area();
-  const auto& d = result.diagnostics;
-  WARN("ONERA M6 c_r/8, " << result.describe() << ": C_L " << cl << " (pressure " << cl_pressure << "), last solve "
-                          << d.iterations << " Newton steps, " << d.krylov_iterations << " FGMRES, " << d.residual_evaluations
-                          << " R, drop " << d.residual_drop << "; max local Mach " << shock.max_local_mach << ", shock Mach "
-                          << shock.shock_mach << " at x " << shock.shock_point.x() << " y " << shock.shock_point.y()
-                          << ", supersonic cells " << shock.supersonic_cells << "; " << solver.unknowns() << " cells; Picard "
-                          << picard_seconds << " s, Newton " << newton_seconds << " s");
-  REQUIRE(result.converged());
+  out.continuation = continue_to(solver, 0.8395, transonic, cs);
+  out.newton_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& st : out.continuation.steps)
+    WARN("c_r/" << cells_per_chord << " Newton M " << st.mach << ": " << st.iterations << " steps, "
+                << (st.converged ? "converged" : "failed") << ", drop " << st.residual_drop);
+  out.shock = shock_diagnostics(solver);
+  out.cl = 2.0 * solver.circulation_integral() / wing.half_area();
+  out.cl_pressure = solver.pressure_force().z() / wing.half_area();
+  out.unknowns = solver.unknowns();
+  const auto& d = out.continuation.diagnostics;
+  WARN("ONERA M6 c_r/" << cells_per_chord << ", " << out.continuation.describe() << ": C_L " << out.cl << " (pressure "
+                       << out.cl_pressure << "), last solve " << d.iterations << " Newton steps, " << d.krylov_iterations
+                       << " FGMRES, " << d.residual_evaluations << " R, drop " << d.residual_drop << ", Kutta "
+                       << d.kutta_residual << "; max local Mach " << out.shock.max_local_mach << ", shock Mach "
+                       << out.shock.shock_mach << " at x " << out.shock.shock_point.x() << " y " << out.shock.shock_point.y()
+                       << ", supersonic cells " << out.shock.supersonic_cells << "; " << out.unknowns << " cells; Picard "
+                       << out.picard_seconds << " s, Newton " << out.newton_seconds << " s");
+  return out;
+}
+
+TEST_CASE("fpnewton: ONERA M6 at M 0.8395, alpha 3.06 deg by Newton-Krylov from Picard's M 0.76",
+          "[.slow][fpnewton_slow]") {
+  // AGARD AR-138's case at c_r/8: Picard 0.5 → 0.7 → 0.76 (where it still converges), then
+  // Newton 0.76 → 0.82 → 0.8395 (4 + 4 Newton steps, 34 FGMRES in the last). Measured (Release,
+  // 42048 cells): C_L 0.2494 (pressure 0.2407), max local Mach 1.24, shock Mach 1.24 at
+  // y/b 0.80, 191 supersonic cells, drop 1.9e-7; Picard's part 6.8 s, Newton's 3.4 s, the case
+  // 13 s. The published inviscid C_L is 0.27–0.32; this grid's C_L lies 8 % below its low end,
+  // because c_r/8 loses lift: at M 0.5 on the same grid C_L is 0.1523 against the lattice's
+  // 0.2013 (24.3 % low; the swept wing's first-order gap, [fplift]). That deficit taken out
+  // (C_L / (C_L(0.5)/lattice(0.5))) gives 0.329, 3 % above the range's top (the isentropic
+  // shock is too strong, shock_diagnostics.hpp: more lift than Euler's); at c_r/12 (below)
+  // 0.2530 raw, 0.307 with its 17.6 % deficit taken out, inside. Asserted here: converged; C_L
+  // between the range's low end less the measured deficit (0.27 × 0.757 = 0.204) and its top
+  // 0.32 (the coarse grid only loses lift); the shock Mach in (1, 1.35).
+  const auto r = onera_m6_newton(8, {0.5, 0.7, 0.76});
+  REQUIRE(r.continuation.converged());
+  wing_case c = onera_m6();
+  const double retained = r.cl_start / lattice_lift(c, 0.5);
+  WARN("c_r/8: C_L(M 0.5)/lattice " << retained << ", C_L(0.8395) with that deficit taken out " << r.cl / retained);
+  CHECK(r.cl > 0.27 * retained);
+  CHECK(r.cl < 0.32);
+  CHECK(r.shock.shock_mach > 1.0);
+  CHECK(r.shock.shock_mach < 1.35);
 }
 
 TEST_CASE("fplift: rectangular and swept wings on the finer grids", "[.slow][fplift_slow]") {
@@ -476,6 +514,22 @@ TEST_CASE("fplift: rectangular and swept wings on the finer grids", "[.slow][fpl
                       << 1.0 - r.cl_circulation / swept_reference << ", " << r.iterations << " Picard");
     CHECK(r.converged);
   }
+}
+
+TEST_CASE("fpnewton: ONERA M6 at M 0.8395 on c_r/12, Newton from Picard's M 0.5", "[.slow][fpnewton_slow]") {
+  // The grid trend of the case above, and Newton's reach: Picard only at M 0.5, then Newton
+  // 0.5 → 0.56 → 0.64 → 0.72 → 0.80 → 0.8395 (3, 3, 4, 5, 6 steps). Measured (142548 cells): C_L
+  // 0.2530 (pressure 0.2264; c_r/8: 0.2494), max local Mach 1.31, shock Mach 1.29, 638
+  // supersonic cells; Picard 10 s, Newton 63 s, the case 73 s. The M 0.5 deficit (0.1659 against
+  // the lattice's 0.2013, 17.6 %) taken out: 0.307. Asserted: converged, C_L with the deficit
+  // taken out inside the published 0.27–0.32.
+  const auto r = onera_m6_newton(12, {0.5});
+  REQUIRE(r.continuation.converged());
+  wing_case c = onera_m6();
+  const double retained = r.cl_start / lattice_lift(c, 0.5);
+  WARN("c_r/12: C_L(M 0.5)/lattice " << retained << ", C_L(0.8395) with that deficit taken out " << r.cl / retained);
+  CHECK(r.cl / retained > 0.27);
+  CHECK(r.cl / retained < 0.32);
 }
 
 TEST_CASE("fplift: a wake needs a half box with the sheet on a node plane, refused before any work",

@@ -28,6 +28,12 @@
 /// Build the solver with `divergence_factor` set (10 in the tests): without it a diverging
 /// step runs its full max_iterations before it counts as failed. The budget is checked after
 /// each solve (a solve is not cut short by it), so it may be passed by one solve's iterations.
+/// The Newton mode (`field_solver_settings::newton`, field_solver.hpp) goes through unchanged:
+/// its solve() reports Newton steps as `iterations` (so `fast_iterations` and `max_iterations`
+/// count Newton steps: set them for that), a failed Newton solve (line-search failure, budget,
+/// non-finite) is a failed step, and the field put back is the last converged one as before.
+/// Measured: the ONERA M6 at c_r/8 from Picard's M 0.76 to 0.8395 in two Newton solves
+/// (tests/aero_full_potential/lifting_wing_test.cpp, [fpnewton_slow]).
 /// Measured (Release, one core): the sphere at R/16 (61804 cells), M 0.5, from the freestream:
 /// 0 → 0.15 → 0.35 → 0.5, 51 Picard iterations, 3.4 s (the fixed 0.1 steps: 72, 5.2 s).
 
@@ -82,7 +88,7 @@ struct continuation_step {
 struct continuation_result {
   continuation_status status = continuation_status::step_underflow;
   double mach_reached = -1.0;  ///< M∞ of the solver's field (the last converged step; −1: none)
-  int iterations = 0;          ///< Picard iterations, all solves
+  int iterations = 0;          ///< Picard iterations (Newton steps in the Newton mode), all solves
   int rejected_steps = 0;
   field_diagnostics diagnostics;  ///< of the last converged solve (the field the solver holds)
   std::vector<continuation_step> steps;  ///< every solve, in order
@@ -92,9 +98,9 @@ struct continuation_result {
     std::ostringstream os;
     os << (status == continuation_status::converged         ? "converged"
            : status == continuation_status::step_underflow ? "stopped: Mach step below min_step"
-                                                           : "stopped: Picard iteration budget spent")
+                                                           : "stopped: iteration budget spent")
        << " at M " << mach_reached << " (" << steps.size() << " solves, " << rejected_steps << " rejected, "
-       << iterations << " Picard iterations)";
+       << iterations << " outer iterations)";
     return os.str();
   }
 };

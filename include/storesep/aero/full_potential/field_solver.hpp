@@ -24,18 +24,53 @@
 ///    (`linear_tolerance`, 1e-3), since the outer residual falls no faster than the Picard
 ///    contraction anyway; the stop is on the nonlinear residual, |R|₂ ≤ `residual_drop` ×
 ///    |R(freestream)|₂ (the flux the body blocks), 1e-8 by default.
-///  - Newton: not built. Picard converges to the 1e-8 drop on every case of the tests, up to
-///    the sphere at M 0.60 with its small supersonic pocket (R/8, box 2R, from the M 0.57 field:
-///    43 iterations, about 21 CG iterations each; M 0.25: 8; M 0.5: 19; M 0: 8, the far-field
-///    moment's fixed point); the 2-D prototype needed Newton only once the supersonic pockets
-///    reached local Mach ≈ 1.25. Open point: from the freestream at once, M 0.5 converges at
-///    R/8 (21 iterations) and R/12 (24) but diverges at R/16 (200 iterations, residual up, the
-///    CG-scaling and sliver-velocity fixes tried did not help); the same grid converges by
-///    Mach continuation (0 → 0.1 → … → 0.5: 21 iterations at 0.5, 39 at 0.55). Start fine
-///    grids that way: continuation.hpp (`continue_to`, adaptive steps, the divergence guard
-///    `divergence_factor`, `state`/`restore` of the last converged field). The extension point is `solve()`: a Newton
-///    step needs the Jacobian of `evaluate()` (the 2-D coloured finite differences carry over
-///    with a 5 × 5 × 5 colouring) and a non-symmetric Krylov solver.
+///  - Picard converges to the 1e-8 drop up to the sphere at M 0.60 with its small supersonic
+///    pocket (R/8, box 2R, from the M 0.57 field: 43 iterations, about 21 CG iterations each;
+///    M 0.25: 8; M 0.5: 19; M 0: 8, the far-field moment's fixed point), slows down beyond (M 0.7
+///    from 0.65: a 2e-6 drop after 100), and on the ONERA M6 converges to M 0.76, stalls at 0.80
+///    and diverges at 0.84: the lagged density drops the hyperbolic part of the operator. Open
+///    point: from the freestream at once, M 0.5 converges at R/8 (21 iterations) and R/12 (24)
+///    but diverges at R/16 (200 iterations, residual up, the CG-scaling and sliver-velocity
+///    fixes tried did not help); the same grid converges by Mach continuation (0 → 0.1 → … →
+///    0.5: 21 iterations at 0.5, 39 at 0.55). Start fine grids that way: continuation.hpp
+///    (`continue_to`, adaptive steps, the divergence guard `divergence_factor`,
+///    `state`/`restore` of the last converged field).
+///  - Newton (`settings.newton`, default off; core/newton_krylov.hpp, Jacobian-free Newton–Krylov
+///    with FGMRES, Eisenstat–Walker forcing and Armijo backtracking): the state x = (Φ on the
+///    fluid cells, Γ_j), R(x) = (evaluate()'s mass residuals, w × the Kutta residuals Γ_j −
+///    (Φ_u − Φ_l)), w = h_x h_y/h_z (a full z face's a A/d: a unit of Φ weighs alike in both
+///    rows). These are the equations Picard converges, so both reach one solution (tested: the
+///    loads within 1e-6; measured Γ within 5e-11). The stop is Picard's (`residual_drop` on the
+///    mass rows, the Kutta tolerance below), at every accepted iterate. The preconditioner is
+///    one Picard linear step, z = J_P⁻¹ v with J_P = [−L, B; −C, I]: y = −L⁻¹ v_Φ by CG at the
+///    loose `preconditioner_tolerance` (1e-2), S z_Γ = v_Γ/w + C y, z_Φ = y + W z_Γ, with L
+///    assembled at each Newton iterate and its incomplete Cholesky, W and S kept from the
+///    solve's first iterate (as Picard keeps them). FGMRES absorbs the inexact CG (a variable
+///    preconditioner); the finite-difference J v brings in what L leaves out — ∂ρ/∂∇Φ, the
+///    upwind bias, the far field — the hyperbolic part Picard drops.
+///    Far field: the dipole moment is measured from x inside R (Picard's outer fixed point
+///    folded into the residual) rather than frozen per Newton solve with an outer loop: one
+///    solve, no outer tolerance, the same converged point as Picard's, and J v sees it; the cost,
+///    a Green-surface sum per evaluation, is small beside evaluate(). Measured: quadratic to the
+///    end with it (sphere M 0.5: 4 steps to a 1e-13 drop), so the frozen variant was not built.
+///    Divergence guard: the line search keeps |R| (the weighted norm) from rising, so the guard
+///    never fires; a Newton failure is the JFNK's status in `newton_status` (line-search failure
+///    or budget: not converged; non-finite: `diverged`), the field the last accepted iterate, so
+///    continue_to treats it as a failed step unchanged.
+///    Measured (Release, one core; Newton steps / FGMRES / R evaluations, wall time, against
+///    Picard's iterations and time from the same start):
+///      sphere R/8 M 0.5 from the freestream   4 / 24 / 29    0.08 s    Picard 21, 0.08 s
+///      sphere R/8 M 0.6  from M 0.5           3 / 23 / 27    0.08 s    Picard 45, 0.17 s
+///      sphere R/8 M 0.65 from 0.6             4 / 45 / 50    0.14 s    Picard 63, 0.24 s
+///      sphere R/8 M 0.7  from 0.65            5 / 82 / 89    0.24 s    Picard 100: a 2e-6 drop
+///      AR 5 c/6 M 0.5 from the freestream     4 / 24 / 29    0.50 s    Picard 19, 0.41 s
+///      ONERA M6 c_r/8 M 0.76 → 0.82 → 0.8395  4 + 4 (34 FGMRES, 39 R in the last)   3.4 s
+///      ONERA M6 c_r/12 M 0.5 → … → 0.8395     3+3+4+5+6 (71 FGMRES in the last)    63 s
+///    (a Newton step costs about as many FGMRES iterations as Picard iterations would, each an
+///    evaluate() and a loose CG; the gain is past the critical Mach). ONERA M6 at M 0.8395,
+///    α 3.06°: C_L 0.249 (c_r/8), 0.253 (c_r/12) against the published inviscid 0.27–0.32, the
+///    coarse grids' lift deficit (24 %, 18 % at M 0.5) taken out 0.329, 0.307; shock Mach 1.24,
+///    1.29 (tests/aero_full_potential/lifting_wing_test.cpp, [fpnewton_slow]).
 ///  - The far field: 2-D's vortex + implicit Γ becomes the dipole updated from the field each
 ///    outer iteration (far_field.hpp argues the error and the convergence).
 ///  - Surface velocity: the cut cell's centred velocity is first order and noisy in 3-D (a
@@ -78,7 +113,7 @@
 ///  - Weaker than asked: the lift converges slowly in h (AR 5 at M 0.3 below the thin lattice by
 ///    14 % at c/8, 7.7 % at c/12, 1.6 % at c/16, still rising; the swept tapered wing 24 % at
 ///    c_r/8, 14 % at c_r/12); the ONERA M6 at M 0.8395 is out of Picard's reach (converges to
-///    M 0.76, stalls at 0.80, diverges at 0.84: Newton is the next part); merged slivers are
+///    M 0.76, stalls at 0.80, diverges at 0.84; the Newton mode above reaches it); merged slivers are
 ///    refused with a wake; the sheet is flat (no relaxation).
 /// Not built here (next parts): the panel coupling (cut cells
 /// taking the surface potential from the panels), the exact far field from the integral
