@@ -103,6 +103,47 @@ TEST_CASE("fpnewton: sphere past its critical Mach (0.6-0.7): Newton converges w
   }
 }
 
+TEST_CASE("fpnewton: fixed box values far from the start: Newton alone stalls and says so; Picard steps first converge",
+          "[aero_full_potential][fpnewton][coarse_under_sanitizers]") {
+  // The box faces' Dirichlet values fixed (`boundary_potentials`, as panel_boundary.hpp gives
+  // them) at the sphere's M 0.5 dipole, moment 0.671 (the dipole far field's converged one),
+  // and the freestream start, which jumps against them at the box's half cells. Measured (R/8):
+  // Picard 18 iterations; Newton alone spends its 30-step budget at a 2.4e-2 drop (the line
+  // search takes small steps throughout: the start is outside Newton's basin, not understood in
+  // more detail); `picard_iterations` 3 first: converged, 3 + 3 steps. Asserted: Newton alone
+  // not converged, its status the budget, never a silent result; with the Picard steps
+  // converged to Picard's field (max |ΔΦ| ≤ 1e-6).
+  const int n = full_or_coarse(8, 4);
+  const cut_cells cells(box_grid(quarter_box(1.0 / n, 2.0)), newton_sphere);
+  dipole_far_field far;
+  far.beta = std::sqrt(1.0 - 0.5 * 0.5);
+  far.moment = Eigen::Vector3d(0.671, 0.0, 0.0);
+  auto fixed = [&](bool newton, int picard_first) {
+    field_solver_settings s = sphere_settings(0.5, newton);
+    s.newton.picard_iterations = picard_first;
+    s.boundary_potentials = [far](const Eigen::Matrix3Xd& p, Eigen::VectorXd& v) {
+      v.resize(p.cols());
+      for (Eigen::Index k = 0; k < p.cols(); ++k) v[k] = far.potential(p.col(k));
+    };
+    return s;
+  };
+  field_solver picard(cells, fixed(false, 0)), alone(cells, fixed(true, 0)), started(cells, fixed(true, 3));
+  const auto dp = picard.solve(), da = alone.solve(), ds = started.solve();
+  const double dphi = (picard.potential() - started.potential()).lpNorm<Eigen::Infinity>();
+  WARN("fixed box values, R/" << n << " M 0.5: Picard " << dp.iterations << " iterations; Newton alone " << da.iterations
+                              << " steps (" << da.newton_status << ", drop " << da.residual_drop << "); 3 Picard + Newton: "
+                              << ds.iterations << " iterations (" << ds.newton_status << ", drop " << ds.residual_drop
+                              << "), max |dPhi| to Picard " << dphi);
+  REQUIRE(dp.converged);
+  if (!coarse_under_sanitizers) {
+    CHECK_FALSE(da.converged);
+    CHECK(da.newton_status == storesep::to_string(storesep::newton_krylov_status::iteration_budget));
+  }
+  CHECK_FALSE(da.newton_status.empty());
+  CHECK(ds.converged);
+  CHECK(dphi <= 1e-6);
+}
+
 TEST_CASE("fpnewton: bad Newton settings are refused before any work, naming the key", "[aero_full_potential][fpnewton]") {
   const cut_cells cells(box_grid(quarter_box(0.25, 2.0)), newton_sphere);
   field_solver_settings s = sphere_settings(0.5, true);
@@ -115,6 +156,9 @@ TEST_CASE("fpnewton: bad Newton settings are refused before any work, naming the
   field_newton_settings bad;
   bad.krylov.max_iterations = 0;
   CHECK_THROWS_WITH(ok.set_newton(bad), Catch::Contains("field_solver.newton.krylov.max_iterations"));
+  bad.krylov.max_iterations = 30;
+  bad.picard_iterations = -1;
+  CHECK_THROWS_WITH(ok.set_newton(bad), Catch::Contains("field_solver.newton.picard_iterations"));
 }
 
 }  // namespace STORESEP_UNITY_ID

@@ -51,8 +51,17 @@
 ///    Far field: the dipole moment is measured from x inside R (Picard's outer fixed point
 ///    folded into the residual) rather than frozen per Newton solve with an outer loop: one
 ///    solve, no outer tolerance, the same converged point as Picard's, and J v sees it; the cost,
-///    a Green-surface sum per evaluation, is small beside evaluate(). Measured: quadratic to the
-///    end with it (sphere M 0.5: 4 steps to a 1e-13 drop), so the frozen variant was not built.
+///    a Green-surface sum per evaluation, is small beside evaluate(). Measured on the sphere
+///    (R/8, box 2R, from the freestream; the frozen variant in a scratch driver, not kept): in R,
+///    M 0 in 3 Newton steps and M 0.5 in 4 (quadratic to a 1e-13 drop); frozen per solve, M 0
+///    needs 8 outer solves (16 Newton steps, the moment's fixed point as in Picard) and at M 0.5
+///    the Newton solves at the frozen moments stalled (budget, line-search failures; not
+///    understood) and the outer loop did not settle in 40 solves. So the moment stays in R.
+///    Start: from a field far from the solution Newton can stall: fixed box values
+///    (`boundary_potentials`) at the sphere's M 0.5 dipole against the freestream start (they
+///    jump at the box's half cells): the 30-step budget spent at a 2e-2 drop, where Picard
+///    converges in 18 and 3 Picard iterations first (`newton.picard_iterations`) then Newton
+///    converge in 3 + 3 (tested). The default is 0 (every start in the tests converges without).
 ///    Divergence guard: the line search keeps |R| (the weighted norm) from rising, so the guard
 ///    never fires; a Newton failure is the JFNK's status in `newton_status` (line-search failure
 ///    or budget: not converged; non-finite: `diverged`), the field the last accepted iterate, so
@@ -144,6 +153,9 @@ namespace storesep::aero::full_potential {
 struct field_newton_settings {
   bool enabled = false;                  ///< false: Picard (every earlier result unchanged)
   double preconditioner_tolerance = 1e-2;  ///< η of the CG inside each preconditioner application
+  /// Picard iterations before the Newton steps (a start far from the solution, e.g. fixed box
+  /// values the start field does not meet: see "Newton" in the file comment); 0: none.
+  int picard_iterations = 0;
   /// The JFNK's own budget and tolerances (the stop is the field solver's: `residual_drop` and
   /// the Kutta rows, the same as Picard's).
   newton_krylov_settings krylov = [] {
@@ -157,6 +169,7 @@ struct field_newton_settings {
   void validate(const std::string& path) const {
     require(preconditioner_tolerance > 0.0 && preconditioner_tolerance < 1.0, path + ".preconditioner_tolerance",
             preconditioner_tolerance, "in (0, 1)");
+    require(picard_iterations >= 0, path + ".picard_iterations", picard_iterations, ">= 0");
     krylov.validate(path + ".krylov");
   }
 };
@@ -226,8 +239,8 @@ struct field_diagnostics {
   double max_surface_mach = 0.0; ///< over the cut cells' wall velocities
   Eigen::Vector3d dipole = Eigen::Vector3d::Zero();  ///< the far field's moment (stretched) [m³]
   double kutta_residual = 0.0;   ///< max |Γ − (Φ_u − Φ_l)| over the span columns [m] (lifting)
-  // The Newton mode (`iterations` counts its Newton steps; `linear_iterations` the CG of its
-  // preconditioner and of the jump responses).
+  // The Newton mode (`iterations` counts its Newton steps and any Picard iterations before them;
+  // `linear_iterations` the CG of its preconditioner and of the jump responses).
   int krylov_iterations = 0;     ///< FGMRES iterations of the last solve()
   int residual_evaluations = 0;  ///< evaluations of R (Jacobian–vector products, line search)
   std::string newton_status;     ///< newton_krylov's status (empty: Picard)

@@ -524,6 +524,17 @@ STORESEP_DECL void field_solver::field_figures(field_diagnostics& out) const {
 // × the Kutta residuals) with the dipole measured from x inside R, Picard's linear step as the
 // preconditioner, core/newton_krylov.hpp for the rest.
 STORESEP_DECL field_diagnostics field_solver::solve_newton() {
+  int picard = 0;
+  if (s_.newton.picard_iterations > 0) {  // Picard first, with the settings' own stop
+    const int budget = s_.max_iterations;
+    s_.newton.enabled = false;
+    s_.max_iterations = s_.newton.picard_iterations;
+    const field_diagnostics first = solve();
+    s_.newton.enabled = true;
+    s_.max_iterations = budget;
+    picard = first.iterations;
+    if (first.diverged) return first;
+  }
   field_diagnostics out;
   const auto na = static_cast<Eigen::Index>(unknowns());
   const auto nc = static_cast<Eigen::Index>(gamma_.size());
@@ -582,7 +593,7 @@ STORESEP_DECL field_diagnostics field_solver::solve_newton() {
   const newton_krylov_result result = newton_krylov(residual, precondition, x, krylov, hooks);
   // The last call of R was at x: the solver's state is x's.
   const double norm = residual_.norm();
-  out.iterations = result.iterations;
+  out.iterations = picard + result.iterations;
   out.krylov_iterations = result.linear_iterations;
   out.residual_evaluations = result.residual_evaluations;
   out.newton_status = to_string(result.status);
