@@ -373,8 +373,10 @@ TEST_CASE("fpnewton: AR 5 wing at M 0.5 (coarse): Newton and Picard give the sam
   // c/6 (c/4 under the sanitizers), α 2°, stretch M 0.5, from the freestream. The state of the
   // Newton mode is (Φ, Γ_j), its residual the mass rows and the Kutta rows Picard converges, so
   // both land on one discrete solution, apart by their stopping residuals (the 1e-8 drop).
-  // Measured: see the WARN line. Asserted: both converged, C_L (circulation and pressure) within
-  // 1e-6 relative, every Γ_j within 1e-6 of max Γ; Newton in fewer outer iterations.
+  // Measured (Release, c/6): C_L 0.118511 both (pressure 0.141201), max |ΔΓ|/max Γ 4.8e-11;
+  // Picard 19 iterations, 697 CG, 0.41 s; Newton 4 steps, 24 FGMRES, 29 R evaluations, 623 CG,
+  // 0.50 s (c/4: 3 steps against 18). Asserted: both converged, C_L (circulation and pressure)
+  // within 1e-6 relative, every Γ_j within 1e-6 of max Γ; Newton in fewer outer iterations.
   wing_case c;
   c.cells_per_chord = coarse_level;
   c.mach = c.stretch_mach = 0.5;

@@ -37,8 +37,10 @@ TEST_CASE("fpnewton: sphere at M 0.5: Newton and Picard converge to the same fie
   // R/8 (R/4 under the sanitizers), box half-width 2R, from the freestream. Both stop at the
   // same 1e-8 drop of the same residual (the dipole measured from Φ inside Newton's R, Picard's
   // fixed point), so the fields differ by the two stopping residuals: |ΔΦ| ≲ |J⁻¹| 1e-8 |R₀|.
-  // Measured (Release): see the WARN line. Asserted: both converged; the dipole moment and the
-  // equator speed within 1e-6 relative, max |ΔΦ| ≤ 1e-6; Newton fewer outer iterations.
+  // Measured (Release, R/8): Picard 21 iterations, 458 CG, 0.08 s, drop 7.5e-9; Newton 4 steps,
+  // 24 FGMRES, 29 R evaluations, 370 CG, 0.08 s, drop 1e-13; moment 0.671059 both, q_eq 1.60261
+  // both, max |ΔΦ| 1.9e-9. Asserted: both converged; the dipole moment and the equator speed
+  // within 1e-6 relative, max |ΔΦ| ≤ 1e-6; Newton fewer outer iterations.
   const int n = full_or_coarse(8, 4);
   const cut_cells cells(box_grid(quarter_box(1.0 / n, 2.0)), newton_sphere);
   field_solver picard(cells, sphere_settings(0.5, false)), newton(cells, sphere_settings(0.5, true));
@@ -68,8 +70,14 @@ TEST_CASE("fpnewton: sphere past its critical Mach (0.6-0.7): Newton converges w
   // R/8 (R/4 under the sanitizers), box 2R, the critical Mach ≈ 0.57. Both methods start from
   // the same Picard-converged M 0.5 field and step 0.6 → 0.65 → 0.7 (each from the last, the
   // default bias (1, 0.95)); Picard gets 100 iterations a step. Reported: iterations, the
-  // supersonic pocket (shock_diagnostics.hpp: cells, max local Mach, shock Mach). Measured: see
-  // the WARN lines. Asserted: Newton converged at every step, in at most 15 Newton steps.
+  // supersonic pocket (shock_diagnostics.hpp: cells, max local Mach, shock Mach). Measured
+  // (Release, R/8; Newton steps / FGMRES / R evaluations):
+  //   M      Picard                      Newton          time (P / N)   supersonic  max M  shock M
+  //   0.60   45, converged               3 / 23 / 27     0.17 / 0.08 s     72       1.11   1.11
+  //   0.65   63, converged               4 / 45 / 50     0.24 / 0.14 s    199       1.30   1.30
+  //   0.70   100, not (a 2.4e-6 drop)    5 / 82 / 89     0.39 / 0.24 s    434       1.56   1.56
+  // (the max Mach the wall fit's, shock_diagnostics.hpp; R/4: Newton 3, 3, 4 steps). Asserted:
+  // Newton converged at every step, in at most 15 Newton steps.
   const int n = full_or_coarse(8, 4);
   const cut_cells cells(box_grid(quarter_box(1.0 / n, 2.0)), newton_sphere);
   field_solver_settings ps = sphere_settings(0.5, false);
