@@ -5,17 +5,21 @@
 // (tests/aero_panel/wing_references.hpp, itself checked against Helmbold/DATCOM and Kinner in
 // tests/aero_aircraft/vortex_lattice_test.cpp), its Prandtl–Glauert rule, mirror symmetry.
 // Reproduce the figures: build/tests/storesep_aero_full_potential_tests "[fplift]" -s
-// (the finer levels and the ONERA M6: "[fplift_slow]").
+// (the finer levels and the ONERA M6: "[fplift_slow]"; the Newton mode: "[fpnewton]" and, the
+// ONERA M6 at M 0.8395, "[fpnewton_slow]").
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "aero_panel/wing_references.hpp"
+#include "storesep/aero/full_potential/continuation.hpp"
 #include "storesep/aero/full_potential/field_solver.hpp"
 #include "storesep/aero/full_potential/implicit_wing.hpp"
+#include "storesep/aero/full_potential/shock_diagnostics.hpp"
 #include "storesep/core/error.hpp"
 #include "storesep/core/units.hpp"
 #include "support/coarse_settings.hpp"
@@ -34,11 +38,14 @@ struct wing_case {
   int cells_per_chord = 8;
   double widen = 1.0;  ///< the box's y and z reach beyond the wing, × 1.5 root chords
   bool extrapolated = false;
+  bool newton = false;  ///< field_solver's Newton mode instead of Picard
 };
 
 struct wing_result {
   double cl_circulation = 0.0, cl_pressure = 0.0, kutta = 0.0;
   int iterations = 0, linear_iterations = 0, unknowns = 0, columns = 0;
+  int krylov_iterations = 0, residual_evaluations = 0;
+  double seconds = 0.0;
   bool converged = false;
   std::vector<double> y, gamma;
 };
@@ -80,9 +87,14 @@ wing_result solve_wing(const wing_case& c) {
   s.mach = c.mach;
   s.wake = wing.wake();
   s.kutta_extrapolated = c.extrapolated;
+  s.newton.enabled = c.newton;
   field_solver solver(cells, s);
+  const auto t0 = std::chrono::steady_clock::now();
   const auto d = solver.solve();
   wing_result r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.krylov_iterations = d.krylov_iterations;
+  r.residual_evaluations = d.residual_evaluations;
   r.cl_circulation = 2.0 * solver.circulation_integral() / wing.half_area();
   r.cl_pressure = solver.pressure_force().z() / wing.half_area();
   r.kutta = d.kutta_residual;
@@ -335,8 +347,8 @@ TEST_CASE("fplift: ONERA M6 Mach continuation toward M 0.8395 (reports where Pic
   // Mach 1.03), 0.76 0.1962 (62, 31 cells, 1.11). Beyond (a scratch driver, the same solver, 80
   // iterations a stage): 0.80 stalls at a 3e-5 drop (87 cells, max Mach 1.20), 0.82 at 4e-3,
   // and 0.8395 diverges: the lagged density of Picard drops the
-  // hyperbolic part of the operator (the 2-D prototype's finding, field_solver.hpp). The
-  // published inviscid C_L 0.27–0.32 at M 0.8395 is therefore not asserted (weaker than asked).
+  // hyperbolic part of the operator (the 2-D prototype's finding, field_solver.hpp). The Newton
+  // mode reaches M 0.8395 from here: the [fpnewton_slow] cases below.
   wing_case c = onera_m6();
   c.stretch_mach = 0.8395;
   const implicit_wing wing(planform(c));
@@ -354,6 +366,132 @@ TEST_CASE("fplift: ONERA M6 Mach continuation toward M 0.8395 (reports where Pic
               << " Picard, max Mach " << d.max_local_mach << ", supersonic cells " << d.supersonic_cells);
     CHECK(d.converged);
   }
+}
+
+TEST_CASE("fpnewton: AR 5 wing at M 0.5 (coarse): Newton and Picard give the same loads, Newton in fewer outer iterations",
+          "[aero_full_potential][fpnewton][coarse_under_sanitizers]") {
+  // c/6 (c/4 under the sanitizers), α 2°, stretch M 0.5, from the freestream. The state of the
+  // Newton mode is (Φ, Γ_j), its residual the mass rows and the Kutta rows Picard converges, so
+  // both land on one discrete solution, apart by their stopping residuals (the 1e-8 drop).
+  // Measured (Release, c/6): C_L 0.118511 both (pressure 0.141201), max |ΔΓ|/max Γ 4.8e-11;
+  // Picard 19 iterations, 697 CG, 0.41 s; Newton 4 steps, 24 FGMRES, 29 R evaluations, 623 CG,
+  // 0.50 s (c/4: 3 steps against 18). Asserted: both converged, C_L (circulation and pressure)
+  // within 1e-6 relative, every Γ_j within 1e-6 of max Γ; Newton in fewer outer iterations.
+  wing_case c;
+  c.cells_per_chord = coarse_level;
+  c.mach = c.stretch_mach = 0.5;
+  wing_case n = c;
+  n.newton = true;
+  const auto p = solve_wing(c), q = solve_wing(n);
+  double scale = 0.0, worst = 0.0;
+  for (std::size_t j = 0; j < p.gamma.size(); ++j) {
+    scale = std::max(scale, std::abs(p.gamma[j]));
+    worst = std::max(worst, std::abs(p.gamma[j] - q.gamma[j]));
+  }
+  WARN("AR 5 c/" << c.cells_per_chord << " M 0.5: Picard C_L " << p.cl_circulation << " (pressure " << p.cl_pressure << "), "
+                 << p.iterations << " iterations, " << p.linear_iterations << " CG, " << p.seconds << " s; Newton C_L "
+                 << q.cl_circulation << " (pressure " << q.cl_pressure << "), " << q.iterations << " steps, "
+                 << q.krylov_iterations << " FGMRES, " << q.residual_evaluations << " R, " << q.linear_iterations << " CG, "
+                 << q.seconds << " s; max |dGamma|/max Gamma " << worst / scale);
+  REQUIRE(p.converged);
+  REQUIRE(q.converged);
+  CHECK(q.cl_circulation == Approx(p.cl_circulation).epsilon(1e-6));
+  CHECK(q.cl_pressure == Approx(p.cl_pressure).epsilon(1e-6));
+  CHECK(worst <= 1e-6 * scale);
+  CHECK(q.kutta < 1e-10);
+  CHECK(q.iterations < p.iterations);
+}
+
+/// The ONERA M6 at M 0.8395 (residual drop 1e-6, box stretched for M 0.8395): Picard at each of
+/// `picard_machs` in turn, then the Newton mode continued from the last of them to 0.8395 with
+/// continue_to (continuation.hpp, unchanged: it counts Newton steps as its iterations) at the
+/// bias (2, 0.90) above M 0.75 (the [fplift_slow] case's).
+struct m6_result {
+  double cl = 0.0, cl_pressure = 0.0, picard_seconds = 0.0, newton_seconds = 0.0;
+  double cl_start = 0.0;  ///< C_L at the first Picard Mach
+  continuation_result continuation;
+  shock_report shock;
+  int unknowns = 0;
+};
+m6_result onera_m6_newton(int cells_per_chord, const std::vector<double>& picard_machs) {
+  wing_case c = onera_m6();
+  c.stretch_mach = 0.8395;
+  c.cells_per_chord = cells_per_chord;
+  const implicit_wing wing(planform(c));
+  const cut_cells cells(box_grid(half_box(c)), wing.body());
+  field_solver_settings s;
+  s.mach = picard_machs.front();
+  s.wake = wing.wake();
+  s.residual_drop = 1e-6;
+  s.max_iterations = 80;
+  field_solver solver(cells, s);
+  const density_bias transonic{2.0, 0.90};
+  m6_result out;
+  auto t0 = std::chrono::steady_clock::now();
+  for (double mach : picard_machs) {
+    solver.set_conditions(mach, mach > 0.75 ? transonic : density_bias{1.0, 0.95});
+    const auto d = solver.solve();
+    WARN("c_r/" << cells_per_chord << " M " << mach << " (Picard): C_L " << 2.0 * solver.circulation_integral() / wing.half_area()
+                << ", " << d.iterations << " iterations, max Mach " << d.max_local_mach << ", supersonic cells "
+                << d.supersonic_cells);
+    REQUIRE(d.converged);
+    if (mach == picard_machs.front()) out.cl_start = 2.0 * solver.circulation_integral() / wing.half_area();
+  }
+  out.picard_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  field_newton_settings on;
+  on.enabled = true;
+  solver.set_newton(on);
+  continuation_settings cs;
+  cs.start_mach = picard_machs.back();
+  cs.initial_step = 0.04;
+  cs.min_step = 0.005;
+  cs.max_step = 0.08;
+  cs.fast_iterations = 8;
+  cs.max_iterations = 200;
+  t0 = std::chrono::steady_clock::now();
+  out.continuation = continue_to(solver, 0.8395, transonic, cs);
+  out.newton_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& st : out.continuation.steps)
+    WARN("c_r/" << cells_per_chord << " Newton M " << st.mach << ": " << st.iterations << " steps, "
+                << (st.converged ? "converged" : "failed") << ", drop " << st.residual_drop);
+  out.shock = shock_diagnostics(solver);
+  out.cl = 2.0 * solver.circulation_integral() / wing.half_area();
+  out.cl_pressure = solver.pressure_force().z() / wing.half_area();
+  out.unknowns = solver.unknowns();
+  const auto& d = out.continuation.diagnostics;
+  WARN("ONERA M6 c_r/" << cells_per_chord << ", " << out.continuation.describe() << ": C_L " << out.cl << " (pressure "
+                       << out.cl_pressure << "), last solve " << d.iterations << " Newton steps, " << d.krylov_iterations
+                       << " FGMRES, " << d.residual_evaluations << " R, drop " << d.residual_drop << ", Kutta "
+                       << d.kutta_residual << "; max local Mach " << out.shock.max_local_mach << ", shock Mach "
+                       << out.shock.shock_mach << " at x " << out.shock.shock_point.x() << " y " << out.shock.shock_point.y()
+                       << ", supersonic cells " << out.shock.supersonic_cells << "; " << out.unknowns << " cells; Picard "
+                       << out.picard_seconds << " s, Newton " << out.newton_seconds << " s");
+  return out;
+}
+
+TEST_CASE("fpnewton: ONERA M6 at M 0.8395, alpha 3.06 deg by Newton-Krylov from Picard's M 0.76",
+          "[.slow][fpnewton_slow]") {
+  // AGARD AR-138's case at c_r/8: Picard 0.5 → 0.7 → 0.76 (where it still converges), then
+  // Newton 0.76 → 0.82 → 0.8395 (4 + 4 Newton steps, 34 FGMRES in the last). Measured (Release,
+  // 42048 cells): C_L 0.2494 (pressure 0.2407), max local Mach 1.24, shock Mach 1.24 at
+  // y/b 0.80, 191 supersonic cells, drop 1.9e-7; Picard's part 6.8 s, Newton's 3.4 s, the case
+  // 13 s. The published inviscid C_L is 0.27–0.32; this grid's C_L lies 8 % below its low end,
+  // because c_r/8 loses lift: at M 0.5 on the same grid C_L is 0.1523 against the lattice's
+  // 0.2013 (24.3 % low; the swept wing's first-order gap, [fplift]). That deficit taken out
+  // (C_L / (C_L(0.5)/lattice(0.5))) gives 0.329, 3 % above the range's top (the isentropic
+  // shock is too strong, shock_diagnostics.hpp: more lift than Euler's); at c_r/12 (below)
+  // 0.2530 raw, 0.307 with its 17.6 % deficit taken out, inside. Asserted here: converged; C_L
+  // between the range's low end less the measured deficit (0.27 × 0.757 = 0.204) and its top
+  // 0.32 (the coarse grid only loses lift); the shock Mach in (1, 1.35).
+  const auto r = onera_m6_newton(8, {0.5, 0.7, 0.76});
+  REQUIRE(r.continuation.converged());
+  wing_case c = onera_m6();
+  const double retained = r.cl_start / lattice_lift(c, 0.5);
+  WARN("c_r/8: C_L(M 0.5)/lattice " << retained << ", C_L(0.8395) with that deficit taken out " << r.cl / retained);
+  CHECK(r.cl > 0.27 * retained);
+  CHECK(r.cl < 0.32);
+  CHECK(r.shock.shock_mach > 1.0);
+  CHECK(r.shock.shock_mach < 1.35);
 }
 
 TEST_CASE("fplift: rectangular and swept wings on the finer grids", "[.slow][fplift_slow]") {
@@ -378,6 +516,22 @@ TEST_CASE("fplift: rectangular and swept wings on the finer grids", "[.slow][fpl
                       << 1.0 - r.cl_circulation / swept_reference << ", " << r.iterations << " Picard");
     CHECK(r.converged);
   }
+}
+
+TEST_CASE("fpnewton: ONERA M6 at M 0.8395 on c_r/12, Newton from Picard's M 0.5", "[.slow][fpnewton_slow]") {
+  // The grid trend of the case above, and Newton's reach: Picard only at M 0.5, then Newton
+  // 0.5 → 0.56 → 0.64 → 0.72 → 0.80 → 0.8395 (3, 3, 4, 5, 6 steps). Measured (142548 cells): C_L
+  // 0.2530 (pressure 0.2264; c_r/8: 0.2494), max local Mach 1.31, shock Mach 1.29, 638
+  // supersonic cells; Picard 10 s, Newton 63 s, the case 73 s. The M 0.5 deficit (0.1659 against
+  // the lattice's 0.2013, 17.6 %) taken out: 0.307. Asserted: converged, C_L with the deficit
+  // taken out inside the published 0.27–0.32.
+  const auto r = onera_m6_newton(12, {0.5});
+  REQUIRE(r.continuation.converged());
+  wing_case c = onera_m6();
+  const double retained = r.cl_start / lattice_lift(c, 0.5);
+  WARN("c_r/12: C_L(M 0.5)/lattice " << retained << ", C_L(0.8395) with that deficit taken out " << r.cl / retained);
+  CHECK(r.cl / retained > 0.27);
+  CHECK(r.cl / retained < 0.32);
 }
 
 TEST_CASE("fplift: a wake needs a half box with the sheet on a node plane, refused before any work",

@@ -24,18 +24,62 @@
 ///    (`linear_tolerance`, 1e-3), since the outer residual falls no faster than the Picard
 ///    contraction anyway; the stop is on the nonlinear residual, |R|₂ ≤ `residual_drop` ×
 ///    |R(freestream)|₂ (the flux the body blocks), 1e-8 by default.
-///  - Newton: not built. Picard converges to the 1e-8 drop on every case of the tests, up to
-///    the sphere at M 0.60 with its small supersonic pocket (R/8, box 2R, from the M 0.57 field:
-///    43 iterations, about 21 CG iterations each; M 0.25: 8; M 0.5: 19; M 0: 8, the far-field
-///    moment's fixed point); the 2-D prototype needed Newton only once the supersonic pockets
-///    reached local Mach ≈ 1.25. Open point: from the freestream at once, M 0.5 converges at
-///    R/8 (21 iterations) and R/12 (24) but diverges at R/16 (200 iterations, residual up, the
-///    CG-scaling and sliver-velocity fixes tried did not help); the same grid converges by
-///    Mach continuation (0 → 0.1 → … → 0.5: 21 iterations at 0.5, 39 at 0.55). Start fine
-///    grids that way: continuation.hpp (`continue_to`, adaptive steps, the divergence guard
-///    `divergence_factor`, `state`/`restore` of the last converged field). The extension point is `solve()`: a Newton
-///    step needs the Jacobian of `evaluate()` (the 2-D coloured finite differences carry over
-///    with a 5 × 5 × 5 colouring) and a non-symmetric Krylov solver.
+///  - Picard converges to the 1e-8 drop up to the sphere at M 0.60 with its small supersonic
+///    pocket (R/8, box 2R, from the M 0.57 field: 43 iterations, about 21 CG iterations each;
+///    M 0.25: 8; M 0.5: 19; M 0: 8, the far-field moment's fixed point), slows down beyond (M 0.7
+///    from 0.65: a 2e-6 drop after 100), and on the ONERA M6 converges to M 0.76, stalls at 0.80
+///    and diverges at 0.84: the lagged density drops the hyperbolic part of the operator. Open
+///    point: from the freestream at once, M 0.5 converges at R/8 (21 iterations) and R/12 (24)
+///    but diverges at R/16 (200 iterations, residual up, the CG-scaling and sliver-velocity
+///    fixes tried did not help); the same grid converges by Mach continuation (0 → 0.1 → … →
+///    0.5: 21 iterations at 0.5, 39 at 0.55). Start fine grids that way: continuation.hpp
+///    (`continue_to`, adaptive steps, the divergence guard `divergence_factor`,
+///    `state`/`restore` of the last converged field).
+///  - Newton (`settings.newton`, default off; core/newton_krylov.hpp, Jacobian-free Newton–Krylov
+///    with FGMRES, Eisenstat–Walker forcing and Armijo backtracking): the state x = (Φ on the
+///    fluid cells, Γ_j), R(x) = (evaluate()'s mass residuals, w × the Kutta residuals Γ_j −
+///    (Φ_u − Φ_l)), w = h_x h_y/h_z (a full z face's a A/d: a unit of Φ weighs alike in both
+///    rows). These are the equations Picard converges, so both reach one solution (tested: the
+///    loads within 1e-6; measured Γ within 5e-11). The stop is Picard's (`residual_drop` on the
+///    mass rows, the Kutta tolerance below), at every accepted iterate. The preconditioner is
+///    one Picard linear step, z = J_P⁻¹ v with J_P = [−L, B; −C, I]: y = −L⁻¹ v_Φ by CG at the
+///    loose `preconditioner_tolerance` (1e-2), S z_Γ = v_Γ/w + C y, z_Φ = y + W z_Γ, with L
+///    assembled at each Newton iterate and its incomplete Cholesky, W and S kept from the
+///    solve's first iterate (as Picard keeps them). FGMRES absorbs the inexact CG (a variable
+///    preconditioner); the finite-difference J v brings in what L leaves out — ∂ρ/∂∇Φ, the
+///    upwind bias, the far field — the hyperbolic part Picard drops.
+///    Far field: the dipole moment is measured from x inside R (Picard's outer fixed point
+///    folded into the residual) rather than frozen per Newton solve with an outer loop: one
+///    solve, no outer tolerance, the same converged point as Picard's, and J v sees it; the cost,
+///    a Green-surface sum per evaluation, is small beside evaluate(). Measured on the sphere
+///    (R/8, box 2R, from the freestream; the frozen variant in a scratch driver, not kept): in R,
+///    M 0 in 3 Newton steps and M 0.5 in 4 (quadratic to a 1e-13 drop); frozen per solve, M 0
+///    needs 8 outer solves (16 Newton steps, the moment's fixed point as in Picard) and at M 0.5
+///    the Newton solves at the frozen moments stalled (budget, line-search failures; not
+///    understood) and the outer loop did not settle in 40 solves. So the moment stays in R.
+///    Start: from a field far from the solution Newton can stall: fixed box values
+///    (`boundary_potentials`) at the sphere's M 0.5 dipole against the freestream start (they
+///    jump at the box's half cells): the 30-step budget spent at a 2e-2 drop, where Picard
+///    converges in 18 and 3 Picard iterations first (`newton.picard_iterations`) then Newton
+///    converge in 3 + 3 (tested). The default is 0 (every start in the tests converges without).
+///    Divergence guard: the line search keeps |R| (the weighted norm) from rising, so the guard
+///    never fires; a Newton failure is the JFNK's status in `newton_status` (line-search failure
+///    or budget: not converged; non-finite: `diverged`), the field the last accepted iterate, so
+///    continue_to treats it as a failed step unchanged.
+///    Measured (Release, one core; Newton steps / FGMRES / R evaluations, wall time, against
+///    Picard's iterations and time from the same start):
+///      sphere R/8 M 0.5 from the freestream   4 / 24 / 29    0.08 s    Picard 21, 0.08 s
+///      sphere R/8 M 0.6  from M 0.5           3 / 23 / 27    0.08 s    Picard 45, 0.17 s
+///      sphere R/8 M 0.65 from 0.6             4 / 45 / 50    0.14 s    Picard 63, 0.24 s
+///      sphere R/8 M 0.7  from 0.65            5 / 82 / 89    0.24 s    Picard 100: a 2e-6 drop
+///      AR 5 c/6 M 0.5 from the freestream     4 / 24 / 29    0.50 s    Picard 19, 0.41 s
+///      ONERA M6 c_r/8 M 0.76 → 0.82 → 0.8395  4 + 4 (34 FGMRES, 39 R in the last)   3.4 s
+///      ONERA M6 c_r/12 M 0.5 → … → 0.8395     3+3+4+5+6 (71 FGMRES in the last)    63 s
+///    (a Newton step costs about as many FGMRES iterations as Picard iterations would, each an
+///    evaluate() and a loose CG; the gain is past the critical Mach). ONERA M6 at M 0.8395,
+///    α 3.06°: C_L 0.249 (c_r/8), 0.253 (c_r/12) against the published inviscid 0.27–0.32, the
+///    coarse grids' lift deficit (24 %, 18 % at M 0.5) taken out 0.329, 0.307; shock Mach 1.24,
+///    1.29 (tests/aero_full_potential/lifting_wing_test.cpp, [fpnewton_slow]).
 ///  - The far field: 2-D's vortex + implicit Γ becomes the dipole updated from the field each
 ///    outer iteration (far_field.hpp argues the error and the convergence).
 ///  - Surface velocity: the cut cell's centred velocity is first order and noisy in 3-D (a
@@ -78,7 +122,7 @@
 ///  - Weaker than asked: the lift converges slowly in h (AR 5 at M 0.3 below the thin lattice by
 ///    14 % at c/8, 7.7 % at c/12, 1.6 % at c/16, still rising; the swept tapered wing 24 % at
 ///    c_r/8, 14 % at c_r/12); the ONERA M6 at M 0.8395 is out of Picard's reach (converges to
-///    M 0.76, stalls at 0.80, diverges at 0.84: Newton is the next part); merged slivers are
+///    M 0.76, stalls at 0.80, diverges at 0.84; the Newton mode above reaches it); merged slivers are
 ///    refused with a wake; the sheet is flat (no relaxation).
 /// Not built here (next parts): the panel coupling (cut cells
 /// taking the surface potential from the panels), the exact far field from the integral
@@ -101,8 +145,34 @@
 #include "storesep/aero/full_potential/wake_sheet.hpp"
 #include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
+#include "storesep/core/newton_krylov.hpp"
 
 namespace storesep::aero::full_potential {
+
+/// The Newton mode of `field_solver::solve()` (see "Newton" in the file comment).
+struct field_newton_settings {
+  bool enabled = false;                  ///< false: Picard (every earlier result unchanged)
+  double preconditioner_tolerance = 1e-2;  ///< η of the CG inside each preconditioner application
+  /// Picard iterations before the Newton steps (a start far from the solution, e.g. fixed box
+  /// values the start field does not meet: see "Newton" in the file comment); 0: none.
+  int picard_iterations = 0;
+  /// The JFNK's own budget and tolerances (the stop is the field solver's: `residual_drop` and
+  /// the Kutta rows, the same as Picard's).
+  newton_krylov_settings krylov = [] {
+    newton_krylov_settings k;
+    k.max_iterations = 30;
+    k.restart = 30;
+    k.max_linear_iterations = 60;
+    return k;
+  }();
+
+  void validate(const std::string& path) const {
+    require(preconditioner_tolerance > 0.0 && preconditioner_tolerance < 1.0, path + ".preconditioner_tolerance",
+            preconditioner_tolerance, "in (0, 1)");
+    require(picard_iterations >= 0, path + ".picard_iterations", picard_iterations, ">= 0");
+    krylov.validate(path + ".krylov");
+  }
+};
 
 struct field_solver_settings {
   double mach = 0.0;                ///< M∞ (subsonic)
@@ -131,6 +201,8 @@ struct field_solver_settings {
   /// Kutta from the potentials' difference extrapolated linearly to the trailing edge from the
   /// last two chord columns, instead of the last column's difference.
   bool kutta_extrapolated = false;
+  /// Newton–Krylov instead of Picard (default off).
+  field_newton_settings newton;
 
   void validate(const std::string& path) const {
     require(mach >= 0.0 && mach < 1.0, path + ".mach", mach, "in [0, 1) (a subsonic freestream)");
@@ -145,6 +217,7 @@ struct field_solver_settings {
     require(divergence_factor == 0.0 || divergence_factor > 1.0, path + ".divergence_factor", divergence_factor,
             "0 (off) or > 1");
     if (wake) wake->validate(path + ".wake");
+    newton.validate(path + ".newton");
     require(!(wake && boundary_potentials), path + ".boundary_potentials", "given",
             "absent for a lifting body (a wake's jump on the box faces needs the panel coupling, not built yet)");
   }
@@ -166,6 +239,11 @@ struct field_diagnostics {
   double max_surface_mach = 0.0; ///< over the cut cells' wall velocities
   Eigen::Vector3d dipole = Eigen::Vector3d::Zero();  ///< the far field's moment (stretched) [m³]
   double kutta_residual = 0.0;   ///< max |Γ − (Φ_u − Φ_l)| over the span columns [m] (lifting)
+  // The Newton mode (`iterations` counts its Newton steps and any Picard iterations before them;
+  // `linear_iterations` the CG of its preconditioner and of the jump responses).
+  int krylov_iterations = 0;     ///< FGMRES iterations of the last solve()
+  int residual_evaluations = 0;  ///< evaluations of R (Jacobian–vector products, line search)
+  std::string newton_status;     ///< newton_krylov's status (empty: Picard)
 };
 
 /// The flow at one cut cell's wall point.
@@ -186,8 +264,14 @@ class field_solver {
 
   /// Changes M∞ and the bias keeping the current field (continuation, a Mach sweep).
   STORESEP_DECL void set_conditions(double mach, density_bias bias);
-  /// Picard iterations from the current field to the settings' stop.
+  /// Picard iterations (or Newton steps, `settings().newton`) from the current field to the
+  /// settings' stop.
   STORESEP_DECL field_diagnostics solve();
+  /// Switches the Newton mode on or off keeping the field (a Picard start, then Newton).
+  void set_newton(const field_newton_settings& newton) {
+    newton.validate("field_solver.newton");
+    s_.newton = newton;
+  }
   /// The wall flow at every cut control volume (cut_cells::walls() order).
   STORESEP_DECL std::vector<surface_sample> surface() const;
   /// Mass flux out of the faces around the grid cells [lo, hi) (index ranges per axis; the
@@ -254,7 +338,9 @@ class field_solver {
   STORESEP_DECL void evaluate();
   STORESEP_DECL void assemble();
   STORESEP_DECL Eigen::Vector3d measured_moment() const;
-  STORESEP_DECL int conjugate_gradient(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  STORESEP_DECL int conjugate_gradient(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) const;
+  STORESEP_DECL field_diagnostics solve_newton();
+  STORESEP_DECL void field_figures(field_diagnostics& out) const;
   STORESEP_DECL double boundary_value(const face& f) const;
   STORESEP_DECL void setup_wake();
   STORESEP_DECL double wake_potential(const Eigen::Vector3d& p) const;
