@@ -39,6 +39,22 @@
 ///    which keeps the free leading edge's load): with the local mean velocity in
 ///    `pressure_coefficient`, with V_rel in `pressure_coefficient_linear` (no isentropic form).
 ///
+/// **External (volume-source) velocity** (`solve(onset, added_velocity_A)`; the coupling with the
+/// full-potential field, design brief §5 stage 2, report 000 eq. 12): the total perturbation is
+/// φ = φ_panels + φ_vol, φ_vol = ∭ G_nl K dV a smooth potential near the surfaces (its sources sit
+/// at least a cell away from them). The panels solve the tangency of the sum, so V_rel becomes
+/// V_rel + u_vol(x_j) at each centroid: σ_j = −(V_rel + u_vol)·n_j on closed components (with
+/// Göthert's σ' formula above unchanged), (V_rel + u_vol + the singularities' velocity)·n = 0 on
+/// thin sheets; q and the linear Cp get u + u_vol; the bracket keeps |V_rel|². The wake jump is
+/// the panels' own (φ_vol is continuous across the sheet). Equivalence with report 000 eq. 12
+/// (Σ μ C = Σ σ B + Σ G D): Green's third identity for φ_vol on the outer domain, at a point inside
+/// a body, gives ∭ G K dV = −∮(φ_vol ∂K/∂n − ∂φ_vol/∂n K) dS; put into eq. 12 the volume term
+/// becomes a surface layer, and eq. 12 is this system for μ' = μ − φ_vol and σ' = σ − ∂φ_vol/∂n,
+/// i.e. the panels carry φ_panels = φ − φ_vol (harmonic outside, 0 inside) and see u_vol as part
+/// of the onset. So `doublet` is φ_panels on the surface (the total surface potential is
+/// μ + φ_vol), and `perturbation_potentials` / `perturbation_velocities` stay the panels' part only:
+/// the caller adds φ_vol / u_vol.
+///
 /// One dense LU (Eigen::PartialPivLU, in place) of the doublet system serves every onset: the
 /// onset enters the right-hand side only (through the sources), so `solve` is const and
 /// thread-safe. The fill runs over rows on `threads` threads (core/parallel_for.hpp) and is
@@ -117,6 +133,11 @@ class panel_method {
 
   /// Strengths, surface velocities and pressures for one onset (|u∞| > 0). Const: thread-safe.
   STORESEP_DECL panel_solution solve(const onset_flow& onset) const;
+  /// The same with an external air velocity per panel centroid added to the onset (3 × panels,
+  /// physical, A axes [m/s]; the volume sources' u_vol, see the file comment): the sources, the
+  /// thin-sheet tangency, the surface velocity and Cp include it; `doublet` and the perturbation
+  /// fields stay the panels' part. An all-zero `added_velocity_A` gives `solve(onset)` exactly.
+  STORESEP_DECL panel_solution solve(const onset_flow& onset, const Eigen::Matrix3Xd& added_velocity_A) const;
 
   /// The surface potential's time derivative ∂μ/∂t at fixed geometry (the body-fixed ∂φ/∂t on
   /// closed components) for the rate of change of the onset (its freestream, store velocity and

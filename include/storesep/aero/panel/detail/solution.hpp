@@ -29,12 +29,15 @@ STORESEP_DECL double isentropic_pressure(double mach, double bracket);
 /// 1/(n'·w) per panel: σ' = (−V_rel·n − w·∇'μ)/(n'·w).
 STORESEP_DECL std::vector<double> source_scales(const influence_set& set);
 
-/// σ' without the coupling term (thin: 0).
+/// σ' without the coupling term (thin: 0). `added` (3 × panels, physical A axes, or null): an
+/// external air velocity at each centroid (panel_method::solve's volume-source velocity), added
+/// to V_rel in the tangency; null keeps the arithmetic of the onset alone.
 STORESEP_DECL Eigen::VectorXd base_sources(const influence_set& set, const std::vector<double>& source_scale,
-                                           const onset_flow& onset);
+                                           const onset_flow& onset, const Eigen::Matrix3Xd* added = nullptr);
 
-/// r0 = V_rel·n on Neumann (thin) rows, 0 elsewhere: the right-hand side is −S s0 − r0.
-STORESEP_DECL Eigen::VectorXd neumann_onset(const influence_set& set, const onset_flow& onset);
+/// r0 = (V_rel + added)·n on Neumann (thin) rows, 0 elsewhere: the right-hand side is −S s0 − r0.
+STORESEP_DECL Eigen::VectorXd neumann_onset(const influence_set& set, const onset_flow& onset,
+                                            const Eigen::Matrix3Xd* added = nullptr);
 
 /// σ' = s0 − (w·∇'μ)/(n'·w) on closed panels when `coupled` (M > 0), else s0.
 STORESEP_DECL Eigen::VectorXd coupled_sources(const influence_set& set, const std::vector<gradient_stencil>& gradient,
@@ -58,11 +61,13 @@ struct panel_pressure {
 };
 
 /// Closed panel j of the set: q = V_rel + u(∇'μ + σ' n'), Cp from the quasi-steady Bernoulli
-/// bracket (isentropic at M > 0), the linear −2 V_rel·u/V∞²; `mu` the set's doublets.
+/// bracket (isentropic at M > 0), the linear −2 V_rel·u/V∞²; `mu` the set's doublets. With
+/// `added` (non-null: the external velocity u_add at this centroid) the perturbation is
+/// u + u_add in q and in the linear Cp; the bracket keeps |V_rel|².
 STORESEP_DECL panel_pressure closed_panel_pressure(const influence_set& set, const gradient_stencil& gradient,
                                                    const aircraft::gothert_frame& frame, double mach, std::size_t j,
                                                    const Eigen::VectorXd& mu, double source, const onset_flow& onset,
-                                                   double v2);
+                                                   double v2, const Eigen::Vector3d* added = nullptr);
 
 /// Thin sheets of the set: the mean air velocity at each centroid (V_rel + the physical
 /// perturbation of every singularity, `stretched_velocity(x')` in the kernels' frame) into
@@ -71,12 +76,14 @@ STORESEP_DECL panel_pressure closed_panel_pressure(const influence_set& set, con
 /// edge; none on a junction edge), shared half and half by the two panels of an edge: ΔCp_i = F_i·n_i/(q A_i); with the
 /// mean velocity in `pressure_coefficient`, with V_rel in `pressure_coefficient_linear`.
 /// `te`: trailing_edge_wakes(mesh). The centroid velocities run on `threads` threads
-/// (bit-identical for any count).
+/// (bit-identical for any count). `added` (3 × the set's panels, or null): the external
+/// velocity at each centroid, added to the mean velocity (so to the edge loads); the linear
+/// load keeps V_rel.
 template <class StretchedVelocity>
 void thin_sheet_loads(const surface_mesh& mesh, const influence_set& set, const std::vector<std::array<int, 4>>& te,
                       const aircraft::gothert_frame& frame, const onset_flow& onset, double v2, int threads,
                       Eigen::Index offset, Eigen::Index wake_offset, StretchedVelocity&& stretched_velocity,
-                      panel_solution& out) {
+                      panel_solution& out, const Eigen::Matrix3Xd* added = nullptr) {
   std::vector<std::size_t> thin;
   for (std::size_t i = 0; i < set.size(); ++i)
     if (set.thin[i]) thin.push_back(i);
@@ -89,6 +96,7 @@ void thin_sheet_loads(const surface_mesh& mesh, const influence_set& set, const 
       v_rel.col(local) = onset.relative_velocity(set.physical[i].centroid, set.on_store[i] != 0);
       out.surface_velocity.col(offset + local) =
           v_rel.col(local) + frame.to_physical_velocity(stretched_velocity(set.stretched[i].centroid));
+      if (added) out.surface_velocity.col(offset + local) += added->col(local);
     }
   }, 1);
   for (std::size_t i : thin) {

@@ -62,10 +62,13 @@ struct panel_system {
 
   // The solution formulas are detail/solution.hpp's (shared with the moving-store solver).
   /// σ' without the coupling term (thin: 0).
-  Eigen::VectorXd base_sources(const onset_flow& onset) const { return detail::base_sources(set, source_scale, onset); }
-  /// Right-hand side −S s0 − r0 (r0 = V_rel·n on Neumann rows).
-  Eigen::VectorXd rhs(const onset_flow& onset, const Eigen::VectorXd& s0) const {
-    return -(source_influence * s0) - detail::neumann_onset(set, onset);
+  /// `added`: the external velocity per centroid (solve's second argument) or null.
+  Eigen::VectorXd base_sources(const onset_flow& onset, const Eigen::Matrix3Xd* added = nullptr) const {
+    return detail::base_sources(set, source_scale, onset, added);
+  }
+  /// Right-hand side −S s0 − r0 (r0 = (V_rel + added)·n on Neumann rows).
+  Eigen::VectorXd rhs(const onset_flow& onset, const Eigen::VectorXd& s0, const Eigen::Matrix3Xd* added = nullptr) const {
+    return -(source_influence * s0) - detail::neumann_onset(set, onset, added);
   }
   /// σ' = s0 − (w·∇'μ)/(n'·w) on closed panels when compressible.
   Eigen::VectorXd sources(const Eigen::VectorXd& s0, const Eigen::VectorXd& mu) const {
@@ -104,24 +107,31 @@ struct panel_system {
   }
 
   /// Closed panel j: q = V_rel + u(∇'μ + σ' n'), Cp from the quasi-steady Bernoulli bracket.
-  panel_pressure pressure_at(const panel_solution& s, const onset_flow& onset, double v2, std::size_t j) const {
+  panel_pressure pressure_at(const panel_solution& s, const onset_flow& onset, double v2, std::size_t j,
+                             const Eigen::Matrix3Xd* added = nullptr) const {
+    if (!added)
+      return detail::closed_panel_pressure(set, gradient[j], frame, mach, j, s.doublet,
+                                           s.source[static_cast<Eigen::Index>(j)], onset, v2);
+    const Eigen::Vector3d a = added->col(static_cast<Eigen::Index>(j));
     return detail::closed_panel_pressure(set, gradient[j], frame, mach, j, s.doublet,
-                                         s.source[static_cast<Eigen::Index>(j)], onset, v2);
+                                         s.source[static_cast<Eigen::Index>(j)], onset, v2, &a);
   }
   /// Thin sheets: the mean velocity at the centroids and the Kutta–Joukowski ring-edge loads.
-  void thin_sheet_loads(panel_solution& s, const onset_flow& onset, double v2) const {
+  void thin_sheet_loads(panel_solution& s, const onset_flow& onset, double v2,
+                        const Eigen::Matrix3Xd* added = nullptr) const {
     detail::thin_sheet_loads(mesh, set, trailing_edge_wake, frame, onset, v2, options.threads, 0, 0,
-                             [&](const Eigen::Vector3d& x) { return stretched_velocity(s, x); }, s);
+                             [&](const Eigen::Vector3d& x) { return stretched_velocity(s, x); }, s, added);
   }
   /// ΔCp across each trailing-edge segment of a closed component: Cp_upper − Cp_lower (thin: 0).
-  Eigen::VectorXd trailing_edge_jumps(const panel_solution& s, const onset_flow& onset, double v2) const {
+  Eigen::VectorXd trailing_edge_jumps(const panel_solution& s, const onset_flow& onset, double v2,
+                                      const Eigen::Matrix3Xd* added = nullptr) const {
     Eigen::VectorXd r(static_cast<Eigen::Index>(set.wakes.size()));
     for (std::size_t k = 0; k < set.wakes.size(); ++k) {
       const wake_strip& w = set.wakes[k];
       r[static_cast<Eigen::Index>(k)] =
           w.lower < 0 ? 0.0  // a thin sheet's trailing edge carries no load by construction
-                      : pressure_at(s, onset, v2, static_cast<std::size_t>(w.upper)).cp -
-                            pressure_at(s, onset, v2, static_cast<std::size_t>(w.lower)).cp;
+                      : pressure_at(s, onset, v2, static_cast<std::size_t>(w.upper), added).cp -
+                            pressure_at(s, onset, v2, static_cast<std::size_t>(w.lower), added).cp;
     }
     return r;
   }
@@ -234,17 +244,19 @@ STORESEP_DECL Eigen::VectorXd panel_method::potential_rate(const onset_flow& ons
   return sys_->lu->solve(sys_->rhs(onset_rate, s0));
 }
 
-STORESEP_DECL panel_solution panel_method::solve(const onset_flow& onset) const {
-  const detail::panel_system& s = *sys_;
+namespace detail {
+namespace {
+/// panel_method::solve with the external velocity `added` (null: the onset alone).
+panel_solution solve_with(const panel_system& s, const onset_flow& onset, const Eigen::Matrix3Xd* added) {
   const double v2 = onset.freestream_A.squaredNorm();
   require(std::isfinite(v2) && v2 > 0.0, "onset.freestream_A", onset.freestream_A.transpose(),
           "a finite, non-zero freestream [m/s] (the pressure coefficient's reference)",
           "panel_method::potential_rate solves without one");
   require(onset.store_velocity_A.allFinite() && onset.store_rate_A.allFinite() && onset.store_cg_A.allFinite(),
           "onset.store_velocity_A", onset.store_velocity_A.transpose(), "finite store velocity, rate and CG");
-  const Eigen::VectorXd s0 = s.base_sources(onset);
+  const Eigen::VectorXd s0 = s.base_sources(onset, added);
   panel_solution out;
-  out.doublet = s.lu->solve(s.rhs(onset, s0));
+  out.doublet = s.lu->solve(s.rhs(onset, s0, added));
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.set.wakes.size()));
   const Eigen::VectorXd mu0 = out.doublet;
   auto evaluate = [&](const Eigen::VectorXd& d) {
@@ -257,7 +269,7 @@ STORESEP_DECL panel_solution panel_method::solve(const onset_flow& onset) const 
   panel_solution base = evaluate(delta);
   if (s.wake_response.size() > 0) {
     // Newton on the wake corrections δ: R(δ) = ΔCp_TE, Jacobian by forward differences
-    Eigen::VectorXd r = s.trailing_edge_jumps(base, onset, v2);
+    Eigen::VectorXd r = s.trailing_edge_jumps(base, onset, v2, added);
     const Eigen::Index nw = delta.size();
     int it = 0;
     const double h = 1e-6 * std::max(mu0.lpNorm<Eigen::Infinity>(), std::sqrt(v2));  // [m²/s]
@@ -266,7 +278,7 @@ STORESEP_DECL panel_solution panel_method::solve(const onset_flow& onset) const 
       for (Eigen::Index k = 0; k < nw; ++k) {
         Eigen::VectorXd dk = delta;
         dk[k] += h;
-        J.col(k) = (s.trailing_edge_jumps(evaluate(dk), onset, v2) - r) / h;
+        J.col(k) = (s.trailing_edge_jumps(evaluate(dk), onset, v2, added) - r) / h;
       }
       for (Eigen::Index k = 0; k < nw; ++k)  // thin sheets' wakes keep δ = 0 (their residual is 0)
         if (s.set.wakes[static_cast<std::size_t>(k)].lower < 0) {
@@ -275,7 +287,7 @@ STORESEP_DECL panel_solution panel_method::solve(const onset_flow& onset) const 
         }
       delta -= J.partialPivLu().solve(r);
       base = evaluate(delta);
-      r = s.trailing_edge_jumps(base, onset, v2);
+      r = s.trailing_edge_jumps(base, onset, v2, added);
     }
     base.pressure_kutta_iterations = it;
     base.pressure_kutta_residual = r.lpNorm<Eigen::Infinity>();
@@ -288,14 +300,28 @@ STORESEP_DECL panel_solution panel_method::solve(const onset_flow& onset) const 
   parallel_for(n, s.options.threads, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
     for (std::ptrdiff_t j = begin; j < end; ++j) {
       if (s.set.thin[static_cast<std::size_t>(j)]) continue;
-      const auto p = s.pressure_at(out, onset, v2, static_cast<std::size_t>(j));
+      const auto p = s.pressure_at(out, onset, v2, static_cast<std::size_t>(j), added);
       out.surface_velocity.col(j) = p.velocity;
       out.pressure_coefficient[j] = p.cp;
       out.pressure_coefficient_linear[j] = p.cp_linear;
     }
   });
-  s.thin_sheet_loads(out, onset, v2);
+  s.thin_sheet_loads(out, onset, v2, added);
   return out;
+}
+}  // namespace
+}  // namespace detail
+
+STORESEP_DECL panel_solution panel_method::solve(const onset_flow& onset) const {
+  return detail::solve_with(*sys_, onset, nullptr);
+}
+
+STORESEP_DECL panel_solution panel_method::solve(const onset_flow& onset, const Eigen::Matrix3Xd& added_velocity_A) const {
+  const Eigen::Index n = static_cast<Eigen::Index>(sys_->set.size());
+  require(added_velocity_A.cols() == n, "added_velocity_A", added_velocity_A.cols(),
+          "one added air velocity per panel centroid (" + std::to_string(n) + " columns, A axes [m/s])");
+  require(added_velocity_A.allFinite(), "added_velocity_A", "a non-finite entry", "finite added velocities [m/s]");
+  return detail::solve_with(*sys_, onset, &added_velocity_A);
 }
 
 namespace {

@@ -24,23 +24,30 @@ STORESEP_DECL std::vector<double> source_scales(const influence_set& set) {
 }
 
 STORESEP_DECL Eigen::VectorXd base_sources(const influence_set& set, const std::vector<double>& source_scale,
-                                           const onset_flow& onset) {
+                                           const onset_flow& onset, const Eigen::Matrix3Xd* added) {
   const Eigen::Index n = static_cast<Eigen::Index>(set.size());
   Eigen::VectorXd s0 = Eigen::VectorXd::Zero(n);
   for (std::size_t j = 0; j < set.size(); ++j) {
     if (set.thin[j]) continue;
-    const Eigen::Vector3d v = onset.relative_velocity(set.physical[j].centroid, set.on_store[j] != 0);
+    Eigen::Vector3d v = onset.relative_velocity(set.physical[j].centroid, set.on_store[j] != 0);
+    if (added) v += added->col(static_cast<Eigen::Index>(j));
     s0[static_cast<Eigen::Index>(j)] = -v.dot(set.physical[j].normal) * source_scale[j];
   }
   return s0;
 }
 
-STORESEP_DECL Eigen::VectorXd neumann_onset(const influence_set& set, const onset_flow& onset) {
+STORESEP_DECL Eigen::VectorXd neumann_onset(const influence_set& set, const onset_flow& onset,
+                                            const Eigen::Matrix3Xd* added) {
   Eigen::VectorXd r = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(set.size()));
-  for (std::size_t i = 0; i < set.size(); ++i)
-    if (set.thin[i])
-      r[static_cast<Eigen::Index>(i)] =
-          onset.relative_velocity(set.physical[i].centroid, set.on_store[i] != 0).dot(set.physical[i].normal);
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (!set.thin[i]) continue;
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    if (added)
+      r[k] = (onset.relative_velocity(set.physical[i].centroid, set.on_store[i] != 0) + added->col(k))
+                 .dot(set.physical[i].normal);
+    else
+      r[k] = onset.relative_velocity(set.physical[i].centroid, set.on_store[i] != 0).dot(set.physical[i].normal);
+  }
   return r;
 }
 
@@ -87,10 +94,11 @@ STORESEP_DECL std::vector<std::array<int, 4>> trailing_edge_wakes(const surface_
 STORESEP_DECL panel_pressure closed_panel_pressure(const influence_set& set, const gradient_stencil& gradient,
                                                    const aircraft::gothert_frame& frame, double mach, std::size_t j,
                                                    const Eigen::VectorXd& mu, double source, const onset_flow& onset,
-                                                   double v2) {
+                                                   double v2, const Eigen::Vector3d* added) {
   const Eigen::Vector3d v_rel = onset.relative_velocity(set.physical[j].centroid, set.on_store[j] != 0);
   const Eigen::Vector3d grad = gradient.apply(mu, static_cast<int>(j));
-  const Eigen::Vector3d u = frame.to_physical_velocity(grad + source * set.stretched[j].normal);
+  Eigen::Vector3d u = frame.to_physical_velocity(grad + source * set.stretched[j].normal);
+  if (added) u += *added;
   panel_pressure p{};
   p.velocity = v_rel + u;
   p.cp = isentropic_pressure(mach, (v_rel.squaredNorm() - p.velocity.squaredNorm()) / v2);
