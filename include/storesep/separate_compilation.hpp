@@ -34,12 +34,14 @@
 #include "storesep/aero/panel/impl/pressure_loads.ipp"
 #include "storesep/aero/panel/impl/moving_store.ipp"
 // aero/full_potential (src/aero_full_potential_field_solver.cpp, src/aero_full_potential_volume_integral.cpp,
-// src/aero_full_potential_flowfield.cpp, src/aero_full_potential_band_field.cpp)
+// src/aero_full_potential_flowfield.cpp, src/aero_full_potential_band_field.cpp,
+// src/aero_full_potential_field_panel_solver.cpp)
 #include "storesep/aero/full_potential/impl/cut_cells.ipp"
 #include "storesep/aero/full_potential/impl/field_solver.ipp"
 #include "storesep/aero/full_potential/impl/volume_integral.ipp"
 #include "storesep/aero/full_potential/impl/full_potential_flowfield.ipp"
 #include "storesep/aero/full_potential/impl/band_field.ipp"
+#include "storesep/aero/full_potential/impl/field_panel_solver.ipp"
 #include "storesep/geometry/impl/airfoil_section.ipp"
 #include "storesep/geometry/impl/body_of_revolution.ipp"
 #include "storesep/geometry/impl/carriage_clearance.ipp"

@@ -1,0 +1,188 @@
+#pragma once
+/// @file
+/// Issue 11 stage 2, "Coupling" (the design brief §1.3 and §5 stage 2; report 000 eqs. 4, 9–15
+/// and "Numerical Procedure"): the panel method and the full-potential field, coupled through
+/// the field's nonlinear volume sources.
+///
+/// Formulation. The total perturbation potential is φ = φ_panels + φ_vol, φ_vol = ∭ G_nl K dV
+/// (volume_integral.hpp: the PG kernel, i.e. Laplace's in the stretched coordinates of the box),
+/// G_nl = L_PG(Φ) − L_FP(Φ) the field's nonlinear remainder (band_field.hpp). The panels carry
+/// the Prandtl–Glauert kernel (Göthert's rule, panel_method.hpp) and see φ_vol as an external
+/// smooth potential: its sources lie in the band_field's unknown cells, at least a band width
+/// from every surface. So each panel solve is `panel_method::solve(onset, u_vol)` with u_vol =
+/// ∇φ_vol at the centroids (the tangency of the sum; equivalent to report 000 eq. 12's Σ G D on
+/// the right-hand side: panel_method.hpp, "External velocity"), and the field's Dirichlet values
+/// (the band's cells next to the unknowns and the box faces: the integral representation,
+/// report 000 eq. 4 made explicit) are Φ = x_S + φ_panels/V∞ + φ_vol.
+///
+/// The loop (report 000 "Numerical Procedure", with under-relaxation of G as the brief asks):
+///   G = 0; repeat { u_vol at the centroids; panel solve; Φ at band.dirichlet_points();
+///   band.solve(); G ← G + ω (G_nl − G) } until every load coefficient changes by less than
+///   `load_tolerance` relative (report 003 §2.2; 4 digits) and the surface potential μ by less
+///   than `potential_tolerance` of max |μ|. The loads of iteration k are those of the panel solve
+///   with the G of iteration k − 1, so the status `converged` is reached at the earliest in the
+///   second iteration — except when G does not change (G_nl = G exactly, e.g. the linear limit
+///   `band.nonlinear = false`, G_nl ≡ 0): the next solve would repeat this one, so the loop stops
+///   converged after one iteration. Other statuses: `iteration_budget` (the last iterate is
+///   returned, flagged) and `diverged` (a non-finite load or source, the band's own divergence,
+///   or a load change above `divergence_factor` × the smallest one so far); never a silent
+///   result. ω = 0.6 by default (the brief's 0.5–0.8).
+///
+/// Frames and units. The panel method works in A axes, physical m and m/s. The field works in
+/// the solver frame S (full_potential_flowfield.hpp: `solver_placement`, x_S along u∞, U∞ = 1,
+/// Φ in m): p_A = origin_A + axes_A p_S, u∞_A = V∞ axes_A e_x. The box (box_grid) must be
+/// stretched with the flow's β (stretch_mach = the panel method's Mach), cubic cells h in
+/// ξ = x_S/β; the volume integral's box is the same cells in ξ (spacing (h, h, h), origin the
+/// stretched lower corner). Velocities: ∂/∂x_S = β⁻¹ ∂/∂ξ, so u_vol_S = (φ_ξ/β, φ_y, φ_z) in
+/// freestream units and u_vol_A = V∞ axes_A u_vol_S [m/s]; φ_panels [m²/s]/V∞ is in the field's
+/// units. Centroids outside the box get u_vol from the direct sum over the source cells (the
+/// closed-form cell potential's gradient within `near_cells` cells, the point source beyond:
+/// the cells are cubes in ξ, whose quadrupole vanishes, so the point form errs by O((h/d)⁴));
+/// inside the box `volume_integral::potentials_at` (the box-face Dirichlet points lie in its
+/// outer half cell, where its one-sided stencil is about 3× less accurate: volume_integral.hpp).
+///
+/// Surfaces for the band: every panel (quadrilaterals split into two triangles) and every wake
+/// strip, (a, b, b − L x̂_A, a − L x̂_A) with the panel method's wake length L, mapped A → S.
+///
+/// What is lost: band_field gives G = 0 in its band (the cells within band_width h of a
+/// surface), and that layer carries the largest G_nl (on a sphere it falls like r⁻⁶): missing,
+/// the nonlinear part is lost at first order in h (band_field.hpp). By default
+/// (`fill_band_sources`) each Dirichlet cell takes the mean G_nl of its unknown face neighbours:
+/// the part of such a cell that lies inside a body is harmless (a source inside a closed body
+/// does not change the outer flow: the panels cancel it, volume_source_test.cpp), the part in
+/// the fluid restores most of the layer. Deeper band cells keep G = 0, and the flow inside the
+/// band is the panels' (linear PG plus u_vol).
+///
+/// Not built: symmetry planes (the volume integral has no mirror: refused), an unsteady store
+/// (stage 3), the field as an AircraftFlowfield (the products are here for it).
+///
+/// Measured (tests/aero_full_potential/field_panel_test.cpp, "[field_panel]", Release):
+///  - linear limit: G ≡ 0, loads and μ equal to `solve(onset)` bit for bit, one iteration; the
+///    field's Φ against the panels' at the unknown cells within 4 % of max |φ| (h = 0.2 m).
+///  - sphere, Janzen–Rayleigh slope of q_eq against M² (exact 0.31307; the cut-cell solver
+///    0.3052 at R/8): 0.2979 (−4.8 %) at 1,152 panels, h = R/6 (band filled; 0.2798 with G = 0
+///    in the band), 0.3089 (−1.3 %) at 512 panels, R/12; the panels alone 0.218. The brief's
+///    3 % needs R/12.
+///  - wing (M 0.7, α 4°): the box grown 1.5× in y and z changes C_Fz by 2e-4 relative, against
+///    the coupling's 2.7 %; the loop contracts by ≈ 0.44 per iteration at ω = 0.6 (10
+///    iterations to 1e-4; a larger ω would likely be faster: not yet measured).
+
+#include <Eigen/Core>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "storesep/aero/full_potential/band_field.hpp"
+#include "storesep/aero/full_potential/box_grid.hpp"
+#include "storesep/aero/full_potential/full_potential_flowfield.hpp"
+#include "storesep/aero/full_potential/volume_integral.hpp"
+#include "storesep/aero/panel/panel_method.hpp"
+#include "storesep/core/config.hpp"
+
+namespace storesep::aero::full_potential {
+
+struct field_panel_settings {
+  double airspeed = 1.0;             ///< V∞ [m/s]
+  double relaxation = 0.6;           ///< ω: G ← G + ω (G_nl − G), the brief's 0.5–0.8
+  double load_tolerance = 1e-4;      ///< relative change of every load coefficient (report 003 §2.2)
+  /// Each coefficient's change is relative to max(|c|, load_floor): a load that is zero by
+  /// symmetry converges on the floor (coefficient units).
+  double load_floor = 1e-3;
+  double potential_tolerance = 1e-4;  ///< max |Δμ| / max |μ| between iterations
+  int max_outer_iterations = 30;
+  double divergence_factor = 100.0;  ///< a load change above this × the smallest one: diverged
+  /// The loads: every component's panels, or the on_store components' only.
+  bool store_only = false;
+  Eigen::Vector3d moment_reference_A = Eigen::Vector3d::Zero();  ///< [m]
+  double reference_area = 1.0;       ///< S_ref [m²]: C_F = F/(q S_ref)
+  double reference_length = 1.0;     ///< l_ref [m]: C_M = M/(q S_ref l_ref)
+  /// Cells (largest stretched edge) within which an outside centroid's u_vol uses the closed-form
+  /// cell gradient.
+  double near_cells = 6.0;
+  /// Extrapolate G_nl into the band's Dirichlet cells (each the mean of its unknown face
+  /// neighbours' G_nl) instead of leaving them 0 (the file comment, "What is lost").
+  bool fill_band_sources = true;
+  band_field_settings band;          ///< its `mach` is set from the panel method
+  volume_integral_options volume;
+  int threads = 1;                   ///< volume-integral evaluations (bit-identical for any count)
+
+  /// Throws `invalid_input` naming `path`.<field>.
+  STORESEP_DECL void validate(const std::string& path) const;
+};
+
+enum class field_panel_status { converged, iteration_budget, diverged };
+
+struct field_panel_iteration {
+  std::array<double, 6> loads{};  ///< C_Fx, C_Fy, C_Fz, C_Mx, C_My, C_Mz (A axes) of this iteration's panel solve
+  double load_change = 0.0;       ///< max relative change against the previous iteration (0 in the first)
+  double potential_change = 0.0;  ///< max |Δμ| / max |μ| (0 in the first)
+  double source_change = 0.0;     ///< max |G_nl − G| before the relaxation [1/m]
+  band_field_diagnostics band;    ///< the field solve's
+};
+
+struct field_panel_diagnostics {
+  field_panel_status status = field_panel_status::iteration_budget;
+  int outer_iterations = 0;
+  std::vector<field_panel_iteration> history;
+  double max_local_mach = 0.0;  ///< the last field solve's, over the unknown cells
+  int supersonic_cells = 0;
+  double panel_seconds = 0.0, band_seconds = 0.0, volume_seconds = 0.0, boundary_seconds = 0.0;  ///< wall time
+};
+
+struct field_panel_result {
+  panel::panel_solution panels;   ///< the last panel solve (its Cp includes u_vol)
+  std::array<double, 6> loads{};  ///< its load coefficients (field_panel_iteration::loads)
+  Eigen::VectorXd source;         ///< G per box cell (the relaxed one the last panel solve saw) [1/m]
+  Eigen::VectorXd volume_potential;  ///< φ_vol per box cell [m]
+  Eigen::Matrix3Xd added_velocity_A;  ///< u_vol at the centroids [m/s]
+  field_panel_diagnostics diagnostics;
+};
+
+class field_panel_solver {
+ public:
+  /// `method` must outlive the solver (a reference is kept). Validates the settings, the
+  /// placement, the grid (stretch_mach = the method's Mach, no symmetry plane), then classifies
+  /// the band and builds the volume integral.
+  STORESEP_DECL field_panel_solver(const panel::panel_method& method, const solver_placement& placement,
+                                   const box_grid_settings& grid, const field_panel_settings& settings);
+
+  /// The coupled loop from G = 0 (the file comment).
+  STORESEP_DECL field_panel_result solve();
+
+  /// Φ = x_S + φ_panels/V∞ + φ_vol at points of S inside the box (the Dirichlet formula), for a
+  /// panel solution and a source G with its cell potential.
+  STORESEP_DECL void total_potentials(const panel::panel_solution& s, const Eigen::VectorXd& source,
+                                      const Eigen::VectorXd& volume_potential, const Eigen::Matrix3Xd& points_S,
+                                      Eigen::VectorXd& out) const;
+  /// u_vol [m/s, A axes] at the panel centroids for a source G and its cell potential.
+  STORESEP_DECL void volume_velocities(const Eigen::VectorXd& source, const Eigen::VectorXd& volume_potential,
+                                       Eigen::Matrix3Xd& out_A) const;
+
+  const band_field& band() const { return *band_; }
+  const volume_integral& volume() const { return *volume_; }
+  const box_grid& grid() const { return grid_; }
+  const solver_placement& placement() const { return placement_; }
+  const field_panel_settings& settings() const { return s_; }
+  /// The surface triangles given to the band (S, physical).
+  const std::vector<band_field::triangle>& surfaces_S() const { return surfaces_; }
+
+ private:
+  const panel::panel_method& method_;
+  solver_placement placement_;
+  field_panel_settings s_;
+  box_grid grid_;
+  double beta_ = 1.0;
+  std::vector<band_field::triangle> surfaces_;
+  std::unique_ptr<band_field> band_;
+  std::unique_ptr<volume_integral> volume_;
+  /// Per Dirichlet cell: the cell, then its unknown face neighbours (fill_band_sources).
+  std::vector<std::vector<int>> band_neighbours_;
+};
+
+}  // namespace storesep::aero::full_potential
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/aero/full_potential/impl/field_panel_solver.ipp"
+#endif
