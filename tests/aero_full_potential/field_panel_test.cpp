@@ -269,6 +269,80 @@ TEST_CASE("field_panel: the outer loop's history converges monotonically after t
   CHECK(hist.back().load_change <= w.settings.load_tolerance);
 }
 
+TEST_CASE("field_panel: u_vol by the direct sum (outer half cell, outside the box) continues potential_at's",
+          "[aero_full_potential][field_panel]") {
+  // Panels may reach outside the box; there and in the box's outer half cell u_vol is the
+  // direct sum over the source cells (closed-form cell gradient near, point source beyond).
+  // Across the line of the outer cells' centres it must continue volume_integral::potential_at's
+  // gradient (error 1.3e-3 of max |∇φ| at interior points, 5.7e-3 near the outer cells:
+  // volume_integral.hpp), and far away approach the total source's monopole. Source: a
+  // Gaussian bump of G in the box (stretched radius 0.4 m), M 0.5, h 0.3 m. Measured: jump
+  // 2.6e-4 against |∇φ| 0.063 at the bump (4.2e-3; the direct sum, exact in its near cells and
+  // 1.1e-8 from the monopole far away, is the more accurate side); bounds 6e-3 and 1e-6.
+  wing_case w = make_wing(0.5, 4, 2);
+  field_panel_solver fp(w.method, w.placement, field_box({-1.8, -2.1, -1.2}, {1.8, 2.1, 1.2}, 0.3, 0.5), w.settings);
+  const cartesian_box& box = fp.volume().box();
+  const Eigen::Index n = static_cast<Eigen::Index>(box.cell_count());
+  Eigen::VectorXd G(n), phi(n);
+  double total = 0.0;
+  for (int k = 0; k < box.cells[2]; ++k)
+    for (int j = 0; j < box.cells[1]; ++j)
+      for (int i = 0; i < box.cells[0]; ++i) {
+        const double g = std::exp(-box.centre(i, j, k).squaredNorm() / (0.4 * 0.4));
+        G[static_cast<Eigen::Index>(box.index(i, j, k))] = g;
+        total += g * box.spacing.prod();
+      }
+  volume_integral_workspace ws(fp.volume());
+  fp.volume().compute_cell_potential(std::span<const double>(G.data(), static_cast<std::size_t>(n)),
+                                     std::span<double>(phi.data(), static_cast<std::size_t>(n)), ws);
+  const double beta = std::sqrt(0.75), face_y = box.origin.y() + (box.cells[1] - 0.5) * box.spacing.y(),
+               face_x = (box.origin.x() + (box.cells[0] - 0.5) * box.spacing.x()) * beta;
+  Eigen::Matrix3Xd inside(3, 6), outside(3, 6);
+  for (int m = 0; m < 3; ++m) {
+    inside.col(m) = Eigen::Vector3d(0.3 * m - 0.4, face_y - 1e-7, 0.2 * m - 0.3);
+    outside.col(m) = Eigen::Vector3d(0.3 * m - 0.4, face_y + 1e-7, 0.2 * m - 0.3);
+    inside.col(3 + m) = Eigen::Vector3d(face_x - 1e-7, 0.5 * m - 0.6, 0.3 * m);
+    outside.col(3 + m) = Eigen::Vector3d(face_x + 1e-7, 0.5 * m - 0.6, 0.3 * m);
+  }
+  Eigen::Matrix3Xd u_in, u_out, u_far;
+  fp.volume_velocities_S(inside, G, phi, u_in);
+  fp.volume_velocities_S(outside, G, phi, u_out);
+  Eigen::Matrix3Xd peak(3, 1), u_peak;
+  peak.col(0) = Eigen::Vector3d(0.0, 0.45, 0.0);  // near the bump's largest |∇φ|
+  fp.volume_velocities_S(peak, G, phi, u_peak);
+  const double jump = (u_in - u_out).colwise().norm().maxCoeff(), scale = u_peak.col(0).norm();
+  // far away: the monopole Σ G V of the stretched volume, ∇ in S (∂/∂x_S = β⁻¹ ∂/∂ξ)
+  Eigen::Matrix3Xd far(3, 1);
+  far.col(0) = Eigen::Vector3d(3.0, 40.0, -20.0);
+  fp.volume_velocities_S(far, G, phi, u_far);
+  const Eigen::Vector3d xi(3.0 / beta, 40.0, -20.0);
+  Eigen::Vector3d mono = total / (4.0 * std::numbers::pi * std::pow(xi.norm(), 3)) * xi;
+  mono.x() /= beta;
+  const double far_error = (Eigen::Vector3d(u_far.col(0)) - mono).norm() / mono.norm();
+  INFO("max jump across the outer centres " << jump << " against |u| " << scale << " at the bump ("
+                                              << u_in.colwise().norm().maxCoeff() << " there); far field against the monopole "
+                                    << far_error);
+  CHECK(scale > 0.0);
+  CHECK(jump <= 6e-3 * scale);
+  CHECK(far_error <= 1e-6);
+}
+
+TEST_CASE("field_panel: results are bit-identical for 1 and 2 threads", "[aero_full_potential][field_panel]") {
+  // The volume integral's evaluations run on settings.threads (core/parallel_for.hpp).
+  auto run = [](int threads) {
+    wing_case w = make_wing(0.7, 4, 2);
+    w.settings.threads = threads;
+    field_panel_solver fp(w.method, w.placement, field_box({-1.8, -2.1, -1.2}, {1.8, 2.1, 1.2}, 0.3, 0.7), w.settings);
+    return fp.solve();
+  };
+  const field_panel_result a = run(1), b = run(2);
+  CHECK(a.diagnostics.outer_iterations == b.diagnostics.outer_iterations);
+  CHECK(a.panels.doublet == b.panels.doublet);
+  CHECK(a.source == b.source);
+  CHECK(a.loads == b.loads);
+  CHECK(a.source.cwiseAbs().maxCoeff() > 0.0);
+}
+
 TEST_CASE("field_panel: bad settings and a mismatched grid are refused before any work",
           "[aero_full_potential][field_panel]") {
   wing_case w = make_wing(0.5, 4, 2);

@@ -35,11 +35,13 @@
 /// ξ = x_S/β; the volume integral's box is the same cells in ξ (spacing (h, h, h), origin the
 /// stretched lower corner). Velocities: ∂/∂x_S = β⁻¹ ∂/∂ξ, so u_vol_S = (φ_ξ/β, φ_y, φ_z) in
 /// freestream units and u_vol_A = V∞ axes_A u_vol_S [m/s]; φ_panels [m²/s]/V∞ is in the field's
-/// units. Centroids outside the box get u_vol from the direct sum over the source cells (the
+/// units. Centroids outside the box or in its outer half cell (where potential_at's stencil is
+/// one-sided: volume_integral.hpp) get u_vol from the direct sum over the source cells (the
 /// closed-form cell potential's gradient within `near_cells` cells, the point source beyond:
 /// the cells are cubes in ξ, whose quadrupole vanishes, so the point form errs by O((h/d)⁴));
-/// inside the box `volume_integral::potentials_at` (the box-face Dirichlet points lie in its
-/// outer half cell, where its one-sided stencil is about 3× less accurate: volume_integral.hpp).
+/// the rest `volume_integral::potentials_at`. φ_vol at the Dirichlet points: a cell centre takes
+/// the FFT's own cell value, a box-face centre the cubic extrapolation from the three cells
+/// inside, other points potentials_at.
 ///
 /// Surfaces for the band: every panel (quadrilaterals split into two triangles) and every wake
 /// strip, (a, b, b − L x̂_A, a − L x̂_A) with the panel method's wake length L, mapped A → S.
@@ -156,6 +158,10 @@ class field_panel_solver {
   STORESEP_DECL void total_potentials(const panel::panel_solution& s, const Eigen::VectorXd& source,
                                       const Eigen::VectorXd& volume_potential, const Eigen::Matrix3Xd& points_S,
                                       Eigen::VectorXd& out) const;
+  /// ∇φ_vol [freestream units, S axes] at points of S for a source G and its cell potential:
+  /// inside the box volume_integral::potentials_at, outside the direct sum (the file comment).
+  STORESEP_DECL void volume_velocities_S(const Eigen::Matrix3Xd& points_S, const Eigen::VectorXd& source,
+                                         const Eigen::VectorXd& volume_potential, Eigen::Matrix3Xd& out_S) const;
   /// u_vol [m/s, A axes] at the panel centroids for a source G and its cell potential.
   STORESEP_DECL void volume_velocities(const Eigen::VectorXd& source, const Eigen::VectorXd& volume_potential,
                                        Eigen::Matrix3Xd& out_A) const;

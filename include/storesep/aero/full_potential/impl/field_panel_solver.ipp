@@ -127,22 +127,22 @@ STORESEP_DECL field_panel_solver::field_panel_solver(const panel::panel_method& 
   }
 }
 
-STORESEP_DECL void field_panel_solver::volume_velocities(const Eigen::VectorXd& source,
-                                                         const Eigen::VectorXd& volume_potential,
-                                                         Eigen::Matrix3Xd& out_A) const {
-  const std::vector<panel::panel_geometry>& panels = method_.physical_panels();
-  const Eigen::Index n = static_cast<Eigen::Index>(panels.size());
-  out_A.setZero(3, n);
+STORESEP_DECL void field_panel_solver::volume_velocities_S(const Eigen::Matrix3Xd& points_S, const Eigen::VectorXd& source,
+                                                           const Eigen::VectorXd& volume_potential,
+                                                           Eigen::Matrix3Xd& out_S) const {
+  const Eigen::Index n = points_S.cols();
+  out_S.setZero(3, n);
   if (source.size() == 0 || source.cwiseAbs().maxCoeff() == 0.0) return;  // G = 0: u_vol = 0 exactly
   const cartesian_box& box = volume_->box();
-  const Eigen::Vector3d lo = box.origin, hi = box.origin + box.spacing.cwiseProduct(
-                                                            Eigen::Vector3d(box.cells[0], box.cells[1], box.cells[2]));
-  std::vector<Eigen::Vector3d> inside_points;
+  // potential_at within the centres of the outer cells; the direct sum beyond (the outer half
+  // cell, where potential_at's stencil is one-sided, and outside the box)
+  const Eigen::Vector3d lo = box.origin + 0.5 * box.spacing,
+                        hi = box.origin + box.spacing.cwiseProduct(
+                                              Eigen::Vector3d(box.cells[0] - 0.5, box.cells[1] - 0.5, box.cells[2] - 0.5));
+  std::vector<Eigen::Vector3d> inside_points, outside_points;
   std::vector<Eigen::Index> inside_index, outside_index;
-  std::vector<Eigen::Vector3d> outside_points;
   for (Eigen::Index j = 0; j < n; ++j) {
-    const Eigen::Vector3d p_S = placement_.axes_A.transpose() * (panels[static_cast<std::size_t>(j)].centroid - placement_.origin_A);
-    const Eigen::Vector3d xi(p_S.x() / beta_, p_S.y(), p_S.z());
+    const Eigen::Vector3d xi(points_S(0, j) / beta_, points_S(1, j), points_S(2, j));
     if ((xi.array() >= lo.array()).all() && (xi.array() <= hi.array()).all()) {
       inside_points.push_back(xi);
       inside_index.push_back(j);
@@ -181,10 +181,19 @@ STORESEP_DECL void field_panel_solver::volume_velocities(const Eigen::VectorXd& 
                  },
                  1);
   }
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const Eigen::Vector3d u_S(grad_xi(0, j) / beta_, grad_xi(1, j), grad_xi(2, j));  // ∂/∂x_S = β⁻¹ ∂/∂ξ
-    out_A.col(j) = s_.airspeed * (placement_.axes_A * u_S);
-  }
+  for (Eigen::Index j = 0; j < n; ++j)
+    out_S.col(j) = Eigen::Vector3d(grad_xi(0, j) / beta_, grad_xi(1, j), grad_xi(2, j));  // ∂/∂x_S = β⁻¹ ∂/∂ξ
+}
+
+STORESEP_DECL void field_panel_solver::volume_velocities(const Eigen::VectorXd& source,
+                                                         const Eigen::VectorXd& volume_potential,
+                                                         Eigen::Matrix3Xd& out_A) const {
+  const std::vector<panel::panel_geometry>& panels = method_.physical_panels();
+  Eigen::Matrix3Xd points_S(3, static_cast<Eigen::Index>(panels.size())), u_S;
+  for (std::size_t j = 0; j < panels.size(); ++j)
+    points_S.col(static_cast<Eigen::Index>(j)) = placement_.axes_A.transpose() * (panels[j].centroid - placement_.origin_A);
+  volume_velocities_S(points_S, source, volume_potential, u_S);
+  out_A = s_.airspeed * (placement_.axes_A * u_S);
 }
 
 STORESEP_DECL void field_panel_solver::total_potentials(const panel::panel_solution& s, const Eigen::VectorXd& source,
