@@ -269,6 +269,17 @@ TEST_CASE("field_panel: the outer loop's history converges monotonically after t
   CHECK(hist.back().load_change <= w.settings.load_tolerance);
 }
 
+TEST_CASE("field_panel: outer iterations against the relaxation factor (the figures)", "[.slow][field_panel_slow]") {
+  for (double omega : {0.5, 0.6, 0.8, 1.0}) {
+    wing_case w = make_wing(0.7, 8, 4);
+    w.settings.relaxation = omega;
+    field_panel_solver fp(w.method, w.placement, field_box({-1.8, -2.1, -1.2}, {1.8, 2.1, 1.2}, 0.2, 0.7), w.settings);
+    const field_panel_result r = fp.solve();
+    WARN("omega " << omega << ": " << r.diagnostics.outer_iterations << " outer iterations, status "
+                  << static_cast<int>(r.diagnostics.status) << ", C_Fz " << r.loads[2]);
+  }
+}
+
 TEST_CASE("field_panel: u_vol by the direct sum (outer half cell, outside the box) continues potential_at's",
           "[aero_full_potential][field_panel]") {
   // Panels may reach outside the box; there and in the box's outer half cell u_vol is the

@@ -25,8 +25,10 @@
 ///   `band.nonlinear = false`, G_nl ≡ 0): the next solve would repeat this one, so the loop stops
 ///   converged after one iteration. Other statuses: `iteration_budget` (the last iterate is
 ///   returned, flagged) and `diverged` (a non-finite load or source, the band's own divergence,
-///   or a load change above `divergence_factor` × the smallest one so far); never a silent
-///   result. ω = 0.6 by default (the brief's 0.5–0.8).
+///   or, from the fourth iteration, a load change above `divergence_factor` × the smallest one
+///   so far); never a silent result. ω = 0.6 by default (the brief's 0.5–0.8; measured below).
+///   `converged` also needs the field solve behind the last G to have met its own stop
+///   (band_field's residual drop); each iteration's field diagnostics are in the history.
 ///
 /// Frames and units. The panel method works in A axes, physical m and m/s. The field works in
 /// the solver frame S (full_potential_flowfield.hpp: `solver_placement`, x_S along u∞, U∞ = 1,
@@ -65,9 +67,14 @@
 ///    0.3052 at R/8): 0.2979 (−4.8 %) at 1,152 panels, h = R/6 (band filled; 0.2798 with G = 0
 ///    in the band), 0.3089 (−1.3 %) at 512 panels, R/12; the panels alone 0.218. The brief's
 ///    3 % needs R/12.
-///  - wing (M 0.7, α 4°): the box grown 1.5× in y and z changes C_Fz by 2e-4 relative, against
-///    the coupling's 2.7 %; the loop contracts by ≈ 0.44 per iteration at ω = 0.6 (10
-///    iterations to 1e-4; a larger ω would likely be faster: not yet measured).
+///  - wing (M 0.7, α 4°, max local Mach 0.83): the box grown 1.5× in y and z changes C_Fz by
+///    2e-4 relative, against the coupling's 2.7 %; the loop contracts by ≈ 0.44 per iteration at
+///    ω = 0.6. Outer iterations to the stop against ω ("[field_panel_slow]"): 0.5: 12, 0.6: 10,
+///    0.8: 7, 1.0: 5 (C_Fz within 1e-5). ω stays 0.6, inside the brief's 0.5–0.8: ω = 1 is
+///    untried with a supersonic pocket, where G_nl is the stiff part.
+///  - u_vol: the direct sum meets potential_at across the outer cells' centres within 4.2e-3
+///    of the peak |∇φ| and the monopole far away within 1e-8; results bit-identical for 1 and 2
+///    threads.
 
 #include <Eigen/Core>
 

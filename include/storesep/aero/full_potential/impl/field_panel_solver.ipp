@@ -289,7 +289,9 @@ STORESEP_DECL field_panel_result field_panel_solver::solve() {
       break;
     }
     if (it > 0) {
-      if (h.load_change <= s_.load_tolerance && h.potential_change <= s_.potential_tolerance) {
+      // converged: the loads and μ settled, and the field solve that gave this G met its stop
+      if (h.load_change <= s_.load_tolerance && h.potential_change <= s_.potential_tolerance &&
+          d.history.back().band.converged) {
         d.history.push_back(h);
         d.status = field_panel_status::converged;
         break;
@@ -327,7 +329,7 @@ STORESEP_DECL field_panel_result field_panel_solver::solve() {
     }
     h.source_change = (g_nl - G).lpNorm<Eigen::Infinity>();
     d.history.push_back(h);
-    if (h.source_change == 0.0) {  // G unchanged (the linear limit): the next solve repeats this one
+    if (h.source_change == 0.0 && h.band.converged) {  // G unchanged (the linear limit): the next solve repeats this one
       d.status = field_panel_status::converged;
       break;
     }
