@@ -120,6 +120,42 @@ TEST_CASE("band field: the unit sphere at M 0 with the exact Dirichlet band conv
   if (!coarse_under_sanitizers) CHECK(outer_errors[1] / outer_errors[2] > 3.0);
 }
 
+/// Φ = x + ξ/(2ρ³), ρ = |(ξ, y, z)|, ξ = x/β at M 0.5: harmonic in stretched coordinates, so an
+/// exact solution of L_PG(Φ) = 0 (the Göthert-stretched unit sphere's dipole).
+double stretched_dipole(const Eigen::Vector3d& p) {
+  const Eigen::Vector3d xi(p.x() / 0.86602540378443865, p.y(), p.z());
+  return p.x() + 0.5 * xi.x() / std::pow(xi.norm(), 3);
+}
+
+TEST_CASE("band field: the linear limit at M 0.5 solves L_PG (the stretched sphere's dipole)",
+          "[band_field][coarse_under_sanitizers]") {
+  // nonlinear = false: the operator is the 7-point Laplacian in ξ = x/β, so the same problem
+  // as the M 0 sphere in stretched coordinates: the error is that case's O(h²) (measured at
+  // R/6: 9.91e-4 at M 0, here 9.94e-4; the band, marked by physical distance, differs a
+  // little). Asked below 0.1 h² (M 0: 0.02-0.05 h²); a wrong x coefficient errs by O(M² φ) ≈ 0.1.
+  band_field_settings s;
+  s.mach = 0.5;
+  s.nonlinear = false;
+  const int n = full_or_coarse(6, 3);
+  const box_grid grid = cube(2.0, 1.0 / n, 0.5);
+  triangles body = icosphere(3);
+  for (auto& tr : body)
+    for (auto& p : tr) p.x() *= grid.stretch();  // the unit sphere of ξ, physical
+  band_field f(grid, body, s);
+  f.set_dirichlet_potentials(values_at(f, stretched_dipole));
+  const band_field_diagnostics d = f.solve();
+  REQUIRE(d.converged);
+  const Eigen::VectorXd phi = f.cell_potential();
+  double error = 0.0;
+  for (int a = 0; a < f.unknown_count(); ++a) {
+    const int c = f.unknown_cell(a);
+    error = std::max(error, std::abs(phi[c] - stretched_dipole(centre_of(grid, c))));
+  }
+  INFO("h = R/" << n << ": max |Φ − Φ_exact| = " << error << ", " << d.iterations << " Picard iterations");
+  CHECK(error < 0.1 / (n * n));
+  CHECK(error > 0.0);
+}
+
 TEST_CASE("band field: G_nl vanishes to round-off in the linear limits", "[band_field]") {
   // nonlinear = false: ρ̃ ≡ κ face by face, so L_PG − L_FP is exactly 0 for any field; at M 0
   // with the density on, ρ = 1 exactly (the bracket is 1 + 0) and κ = β² = 1: 0 again.
@@ -177,7 +213,7 @@ TEST_CASE("band field: the volume integral of the discrete L_PG of a bump return
   // stretched coordinates, volume_integral.hpp inverts the continuous one for a cell-constant
   // source; each errs by O(h²) ((h²/12) ∂⁴ and the cell-constant (h²/24) ∇²G), so
   // ∭ K L_PG(φ) dV_ξ = φ + O(h²), relative to max φ = 1
-  // (the bump's tail at the box faces, e^-22, is far below). The leading term is the 7-point
+  // (the bump's tail at the box faces ±5s, e^-12.5, is far below). The leading term is the 7-point
   // stencil's (h²/12) ∇²φ = (1/4)(h/s)² max φ at the centre: measured 0.23 and 0.26 (h/s)²
   // (4.0e-2, 1.1e-2 at h = s/2.4, s/4.8); asked below 0.35 (h/s)² and a ratio above 3.
   const std::vector<double> spacings = full_or_coarse(std::vector<double>{0.125, 0.0625}, std::vector<double>{0.25, 0.125});
@@ -185,7 +221,7 @@ TEST_CASE("band field: the volume integral of the discrete L_PG of a bump return
   for (double h : spacings) {
     band_field_settings s;
     s.mach = 0.5;
-    const box_grid grid = cube(2.0, h, 0.5);
+    const box_grid grid = cube(1.5, h, 0.5);
     band_field f(grid, {}, s);
     f.set_dirichlet_potentials(values_at(f, stretched_bump_total));
     Eigen::VectorXd cells(grid.cell_count());
@@ -239,7 +275,7 @@ TEST_CASE("band field: G_nl at M 0.5 against the plain formula of the nonlinear 
   for (double h : spacings) {
     band_field_settings s;
     s.mach = mach;
-    const box_grid grid = cube(2.0, h, mach);
+    const box_grid grid = cube(1.25, h, mach);  // G_nl is local: the box faces take the exact Φ
     band_field f(grid, {}, s);
     f.set_dirichlet_potentials(values_at(f, gaussian_total));
     Eigen::VectorXd cells(grid.cell_count());
@@ -272,7 +308,9 @@ TEST_CASE("band field: a thin plate splits no face, a closed sphere's inside is 
     // like a wake strip: no face of an unknown cell crosses it, unknowns on both sides.
     const box_grid grid = cube(2.0, h);
     const Eigen::Vector3d a(-1, -1, 0.03), b(5, -1, 0.03), c(5, 1, 0.03), d(-1, 1, 0.03);
-    band_field f(grid, {{a, b, c}, {a, c, d}}, band_field_settings{});
+    const Eigen::Vector3d far(1e15, 0, 0);  // a triangle far outside the box marks nothing
+    band_field f(grid, {{a, b, c}, {a, c, d}, {far, far + Eigen::Vector3d::UnitY(), far + Eigen::Vector3d::UnitZ()}},
+                 band_field_settings{});
     int crossings = 0, faces = 0, above = 0, below = 0, enclosed = 0;
     auto crosses = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
       if ((p.z() - 0.03) * (q.z() - 0.03) >= 0.0) return false;
@@ -392,6 +430,7 @@ TEST_CASE("band field: bad input is refused naming the key", "[band_field]") {
   half.upper = Eigen::Vector3d(2, 2, 2);
   half.symmetry_y = true;
   CHECK_THROWS_WITH(band_field(box_grid(half), sphere, band_field_settings{}), Catch::Contains("grid.symmetry_y"));
+  CHECK_THROWS_WITH(band_field(cube(1.0, 2.0 / 300.0), sphere, band_field_settings{}), Catch::Contains("at most 2e7 cells"));
   band_field_settings budget;
   budget.classification_budget = 100;
   CHECK_THROWS_WITH(band_field(cube(2.0, 0.25), sphere, budget), Catch::Contains("band_field.classification_budget"));
