@@ -20,6 +20,13 @@
 //                          in the final angles between 5e-4 and 1.25e-4 s, report 003's 1e-4 s
 //                          costs ten times more) and the coarse paneling (body 24 x 12, surfaces 6
 //                          chordwise, thin fins 3 x 2) unless --panel-paneling default.
+//   panel_flow_grid        with --fp: slender body in the aircraft's 3-D panel flowfield through
+//                          the grid (flowfield "grid", "source": "panel");
+//   fp_grid                with --fp: slender body in the aircraft's coupled full-potential
+//                          flowfield (report 000; "source": "full_potential", the case's
+//                          "full_potential" settings when it has them, else the defaults) through
+//                          the grid. A coupling that does not converge is reported as failed.
+// --carriage-only: the carriage loads alone (no trajectories).
 // Before the runs, every model's coefficients at the carriage state are printed side by side
 // (carriage_loads.csv).
 // The two lattice runs need the case's aircraft and carriage.cg_A. CA is the case's (aero model
@@ -81,7 +88,7 @@ struct outcome {
 
 int usage() {
   std::cerr << "usage: storesep_compare_aero [case.json] [--out DIR] [--no-direct] [--CA value] [--no-panel] "
-               "[--panel-dt DT] [--panel-paneling coarse|default]\n";
+               "[--panel-dt DT] [--panel-paneling coarse|default] [--fp] [--carriage-only]\n";
   return 2;
 }
 
@@ -97,13 +104,16 @@ int main(int argc, char** argv) {
   fs::path case_path = fs::path(STORESEP_CASES_DIR) / "generic_store_release.json";
   std::optional<fs::path> out_dir;
   std::optional<double> CA;
-  bool direct = true, case_given = false, with_panel = true, panel_default_paneling = false;
+  bool direct = true, case_given = false, with_panel = true, panel_default_paneling = false, with_fp = false,
+       carriage_only = false;
   double panel_dt = 1e-3;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
     else if (a == "--no-direct") direct = false;
     else if (a == "--no-panel") with_panel = false;
+    else if (a == "--fp") with_fp = true;
+    else if (a == "--carriage-only") carriage_only = true;
     else if (a == "--panel-dt" && i + 1 < argc) panel_dt = std::atof(argv[++i]);
     else if (a == "--panel-paneling" && i + 1 < argc) {
       const std::string v = argv[++i];
@@ -171,6 +181,17 @@ int main(int argc, char** argv) {
         s.step_controller = controller_spec{stepping::fixed_step_settings{panel_dt}};
       variants.push_back({"panel", std::move(s)});
     }
+    if (with_fp) {
+      for (const flowfield_source src : {flowfield_source::panel, flowfield_source::full_potential}) {
+        case_spec s = base;
+        slender_body_spec m = sb;
+        m.flowfield.model = flowfield_kind::grid;
+        m.flowfield.source = src;
+        if (src == flowfield_source::panel) m.flowfield.full_potential.reset();
+        s.aero = m;
+        variants.push_back({src == flowfield_source::panel ? "panel_flow_grid" : "fp_grid", std::move(s)});
+      }
+    }
   } else {
     std::cout << "  note: the case has no aircraft (or no carriage.cg_A): the lattice models are left out\n";
   }
@@ -204,6 +225,13 @@ int main(int argc, char** argv) {
       recorder<double> rec(base.output.every_n_steps, base.output.min_interval, 1 << 16);
       case_observers obs{&rec, nullptr};
       const auto t2 = std::chrono::steady_clock::now();
+      if (carriage_only) {
+        o.status = "carriage only";
+        std::cout << "  " << std::left << std::setw(16) << v.name << std::right << o.description << "\n";
+        for (const std::string& w : o.warnings) std::cout << "  " << std::setw(16) << "" << "WARNING: " << w << "\n";
+        results.push_back(std::move(o));
+        continue;
+      }
       o.result = run(s, obs);
       o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
       o.records = rec.records();
@@ -296,6 +324,7 @@ int main(int argc, char** argv) {
     return os.str();
   }() + ")";
   if (outside) title += " - OUTSIDE THE VALIDITY OF THE METHOD (M above the estimated critical Mach)";
+  if (files.empty()) return 0;  // --carriage-only: no trajectories to plot
   const std::string script = std::string(STORESEP_PLOTS_DIR) + "/overlay.gp";
   const std::string cmd = "gnuplot -e \"files='" + files + "'; labels='" + labels + "'; out='" +
                           (dir / "aero_models.png").string() + "'; len='" + u.length_name + "'; title='" + title +

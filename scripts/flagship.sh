@@ -16,6 +16,9 @@
 #                                    loads, its paneled configuration at carriage
 #                                    (panel_carriage.vtk: Cp, mu, sigma, velocity, wakes, for
 #                                    ParaView) and panel_carriage_Cp.png (scripts/plot_cp.sh)
+#   out/generic_store_release_fp/    M 0.95 with the slender-body store in the aircraft's coupled
+#                                    full-potential flowfield (report 000, issue 11; through the
+#                                    grid), and fp_overlay.png: it beside the linear (lattice) release
 # Installs what is missing, configures and builds the example programs in build/ (or
 # $STORESEP_BUILD_DIR); works from a fresh clone. The store and wing/pylon dimensions are
 # open-literature approximations (see the case files' notes).
@@ -54,3 +57,17 @@ outp="$here/out/generic_store_release_m06_panel"
 "$build/examples/storesep_run" examples/cases/generic_store_release_m06_panel.json --out "$outp" --vtk "$outp"
 "$here/scripts/plot.sh" "$outp"
 "$here/scripts/plot_cp.sh" "$outp/panel_carriage.vtk" Cp "$outp/panel_carriage_Cp.png"
+
+# The coupled full-potential flowfield at M 0.95 (the case's note has the measured set-up and run
+# times and the coupling's convergence). The runner refuses a coupling that does not converge
+# (aero.flowfield.full_potential.unconverged "error"): then the script says so and goes on.
+outfp="$here/out/generic_store_release_fp"
+if "$build/examples/storesep_run" examples/cases/generic_store_release_fp.json --out "$outfp"; then
+  "$here/scripts/plot.sh" "$outfp"
+  gnuplot -e "files='$out/trajectory.csv $outfp/trajectory.csv'; labels='lattice(linear) full-potential'; \
+out='$outfp/fp_overlay.png'; len='$len'; title='generic store release at M 0.95: linear (vortex lattice) and full-potential flowfields'" \
+    "$here/examples/plots/overlay.gp"
+  echo "flagship.sh: wrote $outfp/fp_overlay.png"
+else
+  echo "flagship.sh: the full-potential release at M 0.95 was refused (the message above); see the case's note" >&2
+fi

@@ -91,4 +91,25 @@ inline io::case_file::case_spec coarse_for_sanitizers(io::case_file::case_spec s
   return s;
 }
 
+/// An example case's coupled full-potential flowfield (aero/slender_body.hpp full_potential_spec)
+/// at a test's cost, for the tests that build every example case: evaluated directly (no grid),
+/// 1 m field cells, coarse aircraft panels, at most 4 outer iterations and a warning instead of
+/// a refusal when the coupling has not converged by then. Other cases are returned unchanged;
+/// the spec's reading and writing are checked on the case as written.
+inline io::case_file::case_spec cheap_full_potential(io::case_file::case_spec s) {
+  auto* sb = std::get_if<io::case_file::slender_body_spec>(&s.aero);
+  if (!sb || !sb->flowfield.uses_full_potential()) return s;
+  io::case_file::flowfield_spec& f = sb->flowfield;
+  f.model = io::case_file::flowfield_kind::full_potential;
+  io::case_file::full_potential_spec fp = f.full_potential_settings();
+  fp.spacing = fp.spacing > 1.0 ? fp.spacing : 1.0;
+  fp.max_outer_iterations = fp.max_outer_iterations < 4 ? fp.max_outer_iterations : 4;
+  fp.unconverged = io::case_file::full_potential_unconverged::warn;
+  f.full_potential = fp;
+  io::case_file::panel_solver_spec ps = f.panel_settings();
+  ps.paneling.surface = {4, 0};
+  f.panel = ps;
+  return s;
+}
+
 }  // namespace storesep::test

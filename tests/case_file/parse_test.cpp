@@ -21,11 +21,14 @@ using Catch::Matchers::WithinAbs;
 std::filesystem::path case_dir() { return STORESEP_TEST_DATA_DIR; }
 
 /// load_case_file (parse + build), with a grid built as the direct lattice under the sanitizers
-/// (test::coarse_for_sanitizers); the spec returned is the one read.
+/// (test::coarse_for_sanitizers), a full-potential flowfield at a test's cost always
+/// (test::cheap_full_potential); the spec returned is the one read.
 loaded_case load_for_test(const std::filesystem::path& file) {
-  if (!test::coarse_under_sanitizers) return load_case_file(file);
   case_spec spec = parse_case_file(file);
-  case_setup setup = build_case(test::coarse_for_sanitizers(spec));
+  const bool full_potential = std::get_if<slender_body_spec>(&spec.aero) &&
+                              std::get<slender_body_spec>(spec.aero).flowfield.uses_full_potential();
+  if (!test::coarse_under_sanitizers && !full_potential) return load_case_file(file);
+  case_setup setup = build_case(test::coarse_for_sanitizers(test::cheap_full_potential(spec)));
   return loaded_case{file, std::move(spec), std::move(setup)};
 }
 }  // namespace

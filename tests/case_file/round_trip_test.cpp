@@ -23,7 +23,7 @@ void check_round_trip(const case_spec& original) {
   CHECK(again == original);
   // Writing the re-read spec gives the same text: a fixed point.
   CHECK(to_json(again).dump() == written.dump());
-  CHECK_NOTHROW(build_case(test::coarse_for_sanitizers(again)));  // a grid: the direct lattice under ASan
+  CHECK_NOTHROW(build_case(test::coarse_for_sanitizers(test::cheap_full_potential(again))));  // a grid: the direct lattice under ASan
 }
 }  // namespace
 

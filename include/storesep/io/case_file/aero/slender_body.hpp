@@ -4,12 +4,17 @@
 /// (aero/slender_body_aero.hpp) on the store's geometry (`store.geometry`), in the freestream
 /// or the parent aircraft's flowfield (`aircraft`, `carriage.cg_A`): the vortex lattice, its grid,
 /// or the aircraft's 3-D panel solution (`"model": "panel"`, or a grid with `"source": "panel"`,
-/// `"panel"` holding the solver's settings, aero/panel.hpp). `"CA"` is the one
+/// `"panel"` holding the solver's settings, aero/panel.hpp), or report 000's coupled
+/// full-potential flowfield of the aircraft (`"model": "full_potential"`, or a grid with
+/// `"source": "full_potential"`; its settings in `"full_potential"`, `full_potential_spec`
+/// below; the panels' in `"panel"`). `"CA"` is the one
 /// aerodynamic input; `"options"` and `"flowfield"` are nested objects with their own listings.
 /// Built by build_slender_body.hpp.
 
+#include <array>
 #include <cmath>
 #include <iosfwd>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,11 +25,100 @@
 namespace storesep::io::case_file {
 
 /// Where the slender-body model takes the aircraft's perturbation velocity from.
-enum class flowfield_kind { uniform, vortex_lattice, grid, panel };
+enum class flowfield_kind { uniform, vortex_lattice, grid, panel, full_potential };
 
-/// The flowfield a grid tabulates (`"source"`): report 002's vortex lattice, or the aircraft's
-/// 3-D panel solution (aero/panel/panel_flowfield.hpp).
-enum class flowfield_source { vortex_lattice, panel };
+/// The flowfield a grid tabulates (`"source"`): report 002's vortex lattice, the aircraft's
+/// 3-D panel solution (aero/panel/panel_flowfield.hpp), or the coupled full-potential field
+/// (aero/full_potential/field_panel_flowfield.hpp).
+enum class flowfield_source { vortex_lattice, panel, full_potential };
+
+/// `"full_potential.box"`: the field box's corners in aircraft axes A [length]; both required.
+struct full_potential_box_spec {
+  static constexpr double unset = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 3> lower_A{unset, unset, unset}, upper_A{unset, unset, unset};
+  bool operator==(const full_potential_box_spec& o) const {
+    auto same = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+      for (int i = 0; i < 3; ++i)
+        if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
+      return true;
+    };
+    return same(lower_A, o.lower_A) && same(upper_A, o.upper_A);
+  }
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.triple("lower_A", lower_A, schema::dimension::length);
+    a.triple("upper_A", upper_A, schema::dimension::length);
+  }
+};
+
+/// `"full_potential.bias"`: Holst's upwind density bias (aero/full_potential/isentropic_density.hpp).
+struct full_potential_bias_spec {
+  double coefficient = 1.0;      ///< C
+  double switching_mach = 0.95;  ///< M_c: the bias acts above this local Mach number
+  bool operator==(const full_potential_bias_spec&) const = default;
+  template <class Archive>
+  void serialize(Archive& a) {
+    using schema::dimension;
+    a.optional("coefficient", coefficient, dimension::dimensionless,
+               [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 4.0; },
+               "the bias coefficient C in [0, 4] (1: Holst's)");
+    a.optional("switching_mach", switching_mach, dimension::dimensionless,
+               [](double v) { return std::isfinite(v) && v >= 0.5 && v <= 1.5; },
+               "the switching local Mach number M_c in [0.5, 1.5]");
+  }
+};
+
+/// What a coupling that stops at its iteration budget does: refuse the run, or run on its last
+/// iterate with the warning (a diverged coupling is always refused).
+enum class full_potential_unconverged { error, warn };
+
+/// `"flowfield": {"model": "full_potential", "full_potential": {...}}` (or a grid with
+/// `"source": "full_potential"`): report 000's coupled method, the aircraft's panels plus the
+/// field's nonlinear volume sources (aero/full_potential/field_panel_solver.hpp), solved once at
+/// the flight condition. Built by impl/build_full_potential.ipp. JSON, every key optional:
+///   "full_potential": {"box": {"lower_A": [x, y, z], "upper_A": [x, y, z]},   (absent: below)
+///                      "margin": 1.0, "spacing": 0.25, "max_cells": 1e6,
+///                      "bias": {"coefficient": 1, "switching_mach": 0.95}, "nonlinear": true,
+///                      "relaxation": 0.6, "max_outer_iterations": 30, "load_tolerance": 1e-4,
+///                      "unconverged": "error"}
+/// The default box: the bounding box, in the solver frame S (x along the freestream), of the
+/// aircraft's panels and of the store path's box (the grid's `store_path_box` keys), padded by
+/// `margin` on every side; an explicit box: the bounding box in S of its 8 corners.
+struct full_potential_spec {
+  std::optional<full_potential_box_spec> box{};
+  double margin = 1.0;     ///< [m] padding of the default box (physical, every side)
+  double spacing = 0.25;   ///< h, the cell edge in stretched coordinates (physical βh × h × h) [m]
+  double max_cells = 1e6;  ///< refused above (the band field needs about 0.6 kB a cell)
+  full_potential_bias_spec bias{};
+  bool nonlinear = true;   ///< false: the field's operator is linear (G ≡ 0: the panels' flowfield)
+  double relaxation = 0.6;          ///< ω of G ← G + ω (G_nl − G)
+  int max_outer_iterations = 30;
+  double load_tolerance = 1e-4;     ///< relative change of every aircraft load coefficient
+  full_potential_unconverged unconverged = full_potential_unconverged::error;
+  bool operator==(const full_potential_spec&) const = default;
+
+  template <class Archive>
+  void serialize(Archive& a) {
+    using schema::dimension;
+    a.maybe_object("box", box, "an object {\"lower_A\": [x, y, z], \"upper_A\": [x, y, z]} in aircraft axes");
+    a.optional("margin", margin, dimension::length, schema::non_negative, "a margin >= 0 around the default box");
+    a.optional("spacing", spacing, dimension::length, schema::positive, "a cell edge h > 0");
+    a.optional("max_cells", max_cells, dimension::dimensionless,
+               [](double v) { return std::isfinite(v) && v >= 64 && v <= 2e7 && std::floor(v) == v; },
+               "a whole cell budget, 64 to 2e7 (about 0.6 kB a cell)");
+    a.optional_object("bias", bias, "an object {\"coefficient\", \"switching_mach\"}");
+    a.flag("nonlinear", nonlinear);
+    a.optional("relaxation", relaxation, dimension::dimensionless,
+               [](double v) { return std::isfinite(v) && v > 0.0 && v <= 1.0; },
+               "an under-relaxation factor omega in (0, 1]");
+    a.custom("max_outer_iterations", max_outer_iterations, bounded_count_codec<1, 500>{});
+    a.optional("load_tolerance", load_tolerance, dimension::dimensionless,
+               [](double v) { return std::isfinite(v) && v >= 1e-8 && v <= 0.1; },
+               "a relative load tolerance in [1e-8, 0.1]");
+    a.choice("unconverged", unconverged,
+             {{"error", full_potential_unconverged::error}, {"warn", full_potential_unconverged::warn}});
+  }
+};
 
 struct flowfield_spec {
   flowfield_kind model = flowfield_kind::grid;
@@ -38,6 +132,8 @@ struct flowfield_spec {
   // "panel", and a grid with "source": "panel": the panel solver's settings (absent: defaults)
   flowfield_source source = flowfield_source::vortex_lattice;
   std::optional<panel_solver_spec> panel{};
+  // "full_potential", and a grid with "source": "full_potential" (absent: defaults)
+  std::optional<full_potential_spec> full_potential{};
   bool operator==(const flowfield_spec&) const = default;
 
   /// The panel solver's settings of a panel flowfield (its defaults when not given).
@@ -46,6 +142,13 @@ struct flowfield_spec {
   bool uses_panels() const {
     return model == flowfield_kind::panel || (model == flowfield_kind::grid && source == flowfield_source::panel);
   }
+  /// The flowfield is the coupled full-potential field (directly or through the grid).
+  bool uses_full_potential() const {
+    return model == flowfield_kind::full_potential ||
+           (model == flowfield_kind::grid && source == flowfield_source::full_potential);
+  }
+  /// The full-potential settings (their defaults when not given).
+  full_potential_spec full_potential_settings() const { return full_potential.value_or(full_potential_spec{}); }
 
   template <class Archive>
   void serialize(Archive& a) {
@@ -54,9 +157,11 @@ struct flowfield_spec {
              {{"uniform", flowfield_kind::uniform},
               {"vortex_lattice", flowfield_kind::vortex_lattice},
               {"grid", flowfield_kind::grid},
-              {"panel", flowfield_kind::panel}});
-    if (model == flowfield_kind::panel) {
+              {"panel", flowfield_kind::panel},
+              {"full_potential", flowfield_kind::full_potential}});
+    if (model == flowfield_kind::panel || model == flowfield_kind::full_potential) {
       a.maybe_object("panel", panel, "an object of panel-solver settings {\"paneling\", \"far_field_factor\", ...}");
+      if (model == flowfield_kind::full_potential) list_full_potential(a);
       return;
     }
     if (model != flowfield_kind::grid) return;  // the grid keys are for the grid alone
@@ -74,10 +179,23 @@ struct flowfield_spec {
                "a whole node budget for the grid's refinement, 8 to 2e7");
     // Written only when not the lattice, so that a lattice grid's written spec is as before.
     if (Archive::reading || source != flowfield_source::vortex_lattice)
-      a.choice("source", source, {{"vortex_lattice", flowfield_source::vortex_lattice}, {"panel", flowfield_source::panel}});
-    if (source == flowfield_source::panel)
+      a.choice("source", source,
+               {{"vortex_lattice", flowfield_source::vortex_lattice},
+                {"panel", flowfield_source::panel},
+                {"full_potential", flowfield_source::full_potential}});
+    if (source == flowfield_source::panel || source == flowfield_source::full_potential)
       a.maybe_object("panel", panel, "an object of panel-solver settings {\"paneling\", \"far_field_factor\", ...}");
+    if (source == flowfield_source::full_potential) list_full_potential(a);
   }
+
+ private:
+  template <class Archive>
+  void list_full_potential(Archive& a) {
+    a.maybe_object("full_potential", full_potential,
+                   "an object of full-potential settings {\"box\", \"spacing\", \"bias\", \"relaxation\", ...}");
+  }
+
+ public:
 };
 
 namespace detail {

@@ -6,6 +6,7 @@
 #include "storesep/io/case_file/build.hpp"
 #include "storesep/aero/panel/panel_flowfield.hpp"
 #include "storesep/io/case_file/build_panel.hpp"
+#include "storesep/io/case_file/build_full_potential.hpp"
 
 namespace storesep::io::case_file {
 STORESEP_DECL geometry::body_of_revolution make_profile(const std::vector<profile_segment_spec>& p) {
@@ -255,6 +256,23 @@ STORESEP_DECL slender_body_build build_slender_body(const case_spec& c, const fl
   if (!(mach < 1.0))
     throw invalid_input("flight.mach", storesep::detail::to_text(mach), "a subsonic freestream (M < 1)",
                         "the aircraft flowfield (report 002) is a subsonic method");
+  if (s.flowfield.uses_full_potential()) {
+    // Report 000's coupled full-potential field (build_full_potential.hpp), directly or through the grid.
+    full_potential_build fpb = make_full_potential_flowfield(c, fc);
+    for (std::string& w : fpb.warnings) out.warnings.push_back(std::move(w));
+    const std::string what = "the aircraft's coupled full-potential flowfield (report 000)";
+    if (s.flowfield.model == flowfield_kind::full_potential) {
+      out.aero = aero::slender_body_aero<double, aero::full_potential::field_panel_flowfield>(
+          std::move(g), s.axial_force_coefficient, carriage, std::move(*fpb.field), o);
+      out.description = "slender body (report 002) in " + what + ", evaluated directly (" + fpb.description + ")";
+    } else {
+      detail::slender_body_on_grid(out, std::move(*fpb.field), std::move(g), s, c, carriage, o, V, what,
+                                   "full_potential", fpb.description);
+    }
+    out.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.description += "; set up in " + detail::fixed_text(out.setup_seconds, 3) + " s";
+    return out;
+  }
   if (s.flowfield.uses_panels()) {
     // The aircraft's 3-D panel solution (aero/panel/panel_flowfield.hpp), directly or through the grid.
     const panel_solver_spec ps = s.flowfield.panel_settings();

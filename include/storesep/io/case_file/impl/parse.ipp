@@ -970,9 +970,10 @@ STORESEP_DECL void slender_body_model::check(const settings_type& sb, const case
                         "set aero.options.rotation_terms to false to use handbook derivatives instead");
   if (sb.flowfield.model != flowfield_kind::uniform) {
     const std::string why = std::string("aero.flowfield.model \"") +
-                            (sb.flowfield.model == flowfield_kind::grid    ? "grid"
-                             : sb.flowfield.model == flowfield_kind::panel ? "panel"
-                                                                           : "vortex_lattice") +
+                            (sb.flowfield.model == flowfield_kind::grid             ? "grid"
+                             : sb.flowfield.model == flowfield_kind::panel          ? "panel"
+                             : sb.flowfield.model == flowfield_kind::full_potential ? "full_potential"
+                                                                                    : "vortex_lattice") +
                             "\" needs it";
     if (!c.aircraft)
       throw invalid_input("aircraft", "nothing (missing)", "the aircraft configuration {\"surfaces\", ...} (" + why + ")",
@@ -980,6 +981,22 @@ STORESEP_DECL void slender_body_model::check(const settings_type& sb, const case
     if (!c.carriage.cg_A)
       throw invalid_input("carriage.cg_A", "nothing (missing)",
                           "the store CG at carriage [x, y, z] in aircraft axes (" + why + ")");
+  }
+  // The full-potential field's explicit box: both corners, the upper above the lower.
+  if (sb.flowfield.uses_full_potential() && sb.flowfield.full_potential && sb.flowfield.full_potential->box) {
+    const full_potential_box_spec& b = *sb.flowfield.full_potential->box;
+    const std::string path = "aero.flowfield.full_potential.box.";
+    for (int i = 0; i < 3; ++i) {
+      if (std::isnan(b.lower_A[i]))
+        throw invalid_input(path + "lower_A", "nothing (missing)", "the box's lower corner [x, y, z] in aircraft axes");
+      if (std::isnan(b.upper_A[i]))
+        throw invalid_input(path + "upper_A", "nothing (missing)", "the box's upper corner [x, y, z] in aircraft axes");
+    }
+    for (int i = 0; i < 3; ++i)
+      if (!(b.upper_A[i] > b.lower_A[i]))
+        throw invalid_input(path + "upper_A", storesep::detail::to_text(b.upper_A[i]),
+                            std::string("above lower_A's ") + "xyz"[i] + " = " + storesep::detail::to_text(b.lower_A[i]) +
+                                " m in every component");
   }
 }
 

@@ -318,17 +318,21 @@ STORESEP_DECL void flowfield_codec::read(object_reader& r, std::string_view key,
     r.optional(key);
     return;
   }
-  object_reader f = r.child(key, "an object {\"model\": \"uniform\" | \"vortex_lattice\" | \"grid\" | \"panel\", ...}");
+  object_reader f =
+      r.child(key, "an object {\"model\": \"uniform\" | \"vortex_lattice\" | \"grid\" | \"panel\" | \"full_potential\", ...}");
   // The model first, for the message that says what each one means; the listing reads it again.
   v.model = f.choice<flowfield_kind>("model", {{"uniform", flowfield_kind::uniform},
                                                {"vortex_lattice", flowfield_kind::vortex_lattice},
                                                {"grid", flowfield_kind::grid},
-                                               {"panel", flowfield_kind::panel}},
+                                               {"panel", flowfield_kind::panel},
+                                               {"full_potential", flowfield_kind::full_potential}},
                                      v.model,
                                      "uniform: freestream only; vortex_lattice: the aircraft's flowfield evaluated "
                                      "directly; grid: the same precomputed around the store's path (\"source\": "
-                                     "\"panel\" for the panel solution's); panel: the aircraft's 3-D panel solution "
-                                     "evaluated directly");
+                                     "\"panel\" for the panel solution's, \"full_potential\" for the coupled field's); "
+                                     "panel: the aircraft's 3-D panel solution evaluated directly; full_potential: the "
+                                     "aircraft's coupled full-potential field (report 000: panels plus the field's "
+                                     "nonlinear volume sources) evaluated directly");
   detail::read_settings(f, v, "for this flowfield model");
 }
 

@@ -132,6 +132,7 @@ STORESEP_DECL const char* flowfield_name(flowfield_kind k) {
     case flowfield_kind::vortex_lattice: return "vortex_lattice";
     case flowfield_kind::grid: return "grid";
     case flowfield_kind::panel: return "panel";
+    case flowfield_kind::full_potential: return "full_potential";
   }
   return "grid";
 }
