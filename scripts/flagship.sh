@@ -59,15 +59,17 @@ outp="$here/out/generic_store_release_m06_panel"
 "$here/scripts/plot_cp.sh" "$outp/panel_carriage.vtk" Cp "$outp/panel_carriage_Cp.png"
 
 # The coupled full-potential flowfield at M 0.95 (the case's note has the measured set-up and run
-# times and the coupling's convergence). The runner refuses a coupling that does not converge
-# (aero.flowfield.full_potential.unconverged "error"): then the script says so and goes on.
+# times and the coupling's convergence: on 2 cores its set-up did not finish in 10 min). The
+# runner refuses a coupling that does not converge (aero.flowfield.full_potential.unconverged
+# "error"); the run is stopped after STORESEP_FP_TIMEOUT seconds (default 1800). Either way the
+# script says so and goes on.
 outfp="$here/out/generic_store_release_fp"
-if "$build/examples/storesep_run" examples/cases/generic_store_release_fp.json --out "$outfp"; then
+if timeout "${STORESEP_FP_TIMEOUT:-1800}" "$build/examples/storesep_run" examples/cases/generic_store_release_fp.json --out "$outfp"; then
   "$here/scripts/plot.sh" "$outfp"
   gnuplot -e "files='$out/trajectory.csv $outfp/trajectory.csv'; labels='lattice(linear) full-potential'; \
 out='$outfp/fp_overlay.png'; len='$len'; title='generic store release at M 0.95: linear (vortex lattice) and full-potential flowfields'" \
     "$here/examples/plots/overlay.gp"
   echo "flagship.sh: wrote $outfp/fp_overlay.png"
 else
-  echo "flagship.sh: the full-potential release at M 0.95 was refused (the message above); see the case's note" >&2
+  echo "flagship.sh: the full-potential release at M 0.95 was refused or stopped (the message above); see the case's note" >&2
 fi
