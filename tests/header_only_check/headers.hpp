@@ -57,6 +57,7 @@
 // io (compiled-io); not io/case_file/registry.hpp: in the header-only form it instantiates all
 // 47 integrator x controller simulators in each translation unit.
 #include "storesep/io/case_file/build.hpp"
+#include "storesep/io/case_file/build_full_potential.hpp"
 #include "storesep/io/case_file/build_slender_body.hpp"
 #include "storesep/io/case_file/case_spec.hpp"
 #include "storesep/io/case_file/csv.hpp"
