@@ -19,6 +19,7 @@
 #   out/generic_store_release_fp/    M 0.95 with the slender-body store in the aircraft's coupled
 #                                    full-potential flowfield (report 000, issue 11; through the
 #                                    grid), and fp_overlay.png: it beside the linear (lattice) release
+#   out/generic_store_release_m06_fp/  the same at M 0.6, and fp_overlay.png beside the M 0.6 lattice release
 # Installs what is missing, configures and builds the example programs in build/ (or
 # $STORESEP_BUILD_DIR); works from a fresh clone. The store and wing/pylon dimensions are
 # open-literature approximations (see the case files' notes).
@@ -72,4 +73,14 @@ out='$outfp/fp_overlay.png'; len='$len'; title='generic store release at M 0.95:
   echo "flagship.sh: wrote $outfp/fp_overlay.png"
 else
   echo "flagship.sh: the full-potential release at M 0.95 was refused or stopped (the message above); see the case's note" >&2
+fi
+outfp06="$here/out/generic_store_release_m06_fp"
+if timeout "${STORESEP_FP_TIMEOUT:-1800}" "$build/examples/storesep_run" examples/cases/generic_store_release_m06_fp.json --out "$outfp06"; then
+  "$here/scripts/plot.sh" "$outfp06"
+  gnuplot -e "files='$out06/trajectory.csv $outfp06/trajectory.csv'; labels='lattice(linear) full-potential'; \
+out='$outfp06/fp_overlay.png'; len='$len'; title='generic store release at M 0.6: linear (vortex lattice) and full-potential flowfields'" \
+    "$here/examples/plots/overlay.gp"
+  echo "flagship.sh: wrote $outfp06/fp_overlay.png"
+else
+  echo "flagship.sh: the full-potential release at M 0.6 was refused or stopped (the message above)" >&2
 fi
