@@ -157,6 +157,8 @@ int main(int argc, char** argv) {
     if (ff) {
       slender_body_spec m = sb;
       m.flowfield.model = *ff;
+      // "lattice_grid" is the lattice's grid also for a case whose own grid has another source.
+      if (*ff == flowfield_kind::grid) m.flowfield.source = flowfield_source::vortex_lattice;
       s.aero = m;
     }
     variants.push_back({name, std::move(s)});
