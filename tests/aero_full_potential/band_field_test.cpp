@@ -4,17 +4,28 @@
 // linear limits; the volume integral returning the potential whose discrete L_PG it is given
 // (the coupling's consistency); G_nl against the plain formula ρ[∇²φ − M²/a² ∇Φ·H∇Φ] of an exact
 // field; the classification (a thin plate, a closed sphere); the Picard solve at M 0.5 and its
-// mass balance; input errors.
+// mass balance; input errors. The Newton mode ("[band_newton]"): Newton against Picard (the same
+// equations), a supersonic pocket, the coupled loop with Newton, the shock diagnostics.
+// Reproduce the figures: build/tests/storesep_aero_full_potential_tests "[band_newton]" -s
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
 
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <memory>
+#include <numbers>
+#include <sstream>
 #include <vector>
 
+#include "aero_panel/solver_meshes.hpp"
+#include "field_fixtures.hpp"
 #include "storesep/aero/full_potential/band_field.hpp"
+#include "storesep/aero/full_potential/field_panel_solver.hpp"
+#include "storesep/aero/full_potential/shock_diagnostics.hpp"
 #include "storesep/aero/full_potential/volume_integral.hpp"
 #include "storesep/core/error.hpp"
 #include "support/coarse_settings.hpp"
@@ -439,6 +450,316 @@ TEST_CASE("band field: bad input is refused naming the key", "[band_field]") {
   const Eigen::Vector3d a(-1, -1, 0.01), b(1, -1, 0.01), c(0, 1, 0.01);
   CHECK_THROWS_WITH(band_field(cube(0.5, 0.25), {{a, b, c}}, wide), Catch::Contains("band_field.surfaces"));
   CHECK_THROWS_AS(band_field(cube(0.5, 0.25), {{a, b, c}}, wide), storesep::invalid_input);
+}
+
+// ---- The Newton mode (band_field_settings::newton) and the shock diagnostics ----------------
+
+band_field_settings newton_on(band_field_settings s) {
+  s.newton.enabled = true;
+  return s;
+}
+
+/// max |Φ_a − Φ_b| over the unknown cells of two fields on one grid and band.
+double field_difference(const band_field& a, const band_field& b) {
+  const Eigen::VectorXd pa = a.cell_potential(), pb = b.cell_potential();
+  double d = 0.0;
+  for (int u = 0; u < a.unknown_count(); ++u) d = std::max(d, std::abs(pa[a.unknown_cell(u)] - pb[a.unknown_cell(u)]));
+  return d;
+}
+
+TEST_CASE("band field newton: the M 0.5 sphere's field equals Picard's", "[band_field][band_newton][coarse_under_sanitizers]") {
+  // The residual Newton drives to zero is the one Picard does (evaluate()'s mass residuals), so
+  // both stop at |R| ≤ 1e-8 |R₀| on the same discrete solution: the fields differ by the
+  // residuals' share of the disturbance (≲ 1e-8 of its O(0.1) size). Measured (R/6, 27,000
+  // cells): Picard 13 iterations (drop 5.6e-9); Newton 3 Picard + 3 Newton steps (11 FGMRES,
+  // 15 residual evaluations, drop 8.7e-14); max |Φ_N − Φ_P| 6.8e-10; asked 1e-8.
+  band_field_settings s;
+  s.mach = 0.5;
+  const double h = full_or_coarse(1.0 / 6.0, 0.25);
+  const box_grid grid = cube(2.5, h, 0.5);
+  const triangles sphere = icosphere(3);
+  band_field picard(grid, sphere, s), newton(grid, sphere, newton_on(s));
+  picard.set_dirichlet_potentials(values_at(picard, sphere_potential));
+  newton.set_dirichlet_potentials(values_at(newton, sphere_potential));
+  const band_field_diagnostics p = picard.solve(), n = newton.solve();
+  const double difference = field_difference(picard, newton);
+  INFO("Picard " << p.iterations << " iterations (" << p.linear_iterations << " CG), drop " << p.residual_drop
+                 << "; Newton " << n.iterations << " Picard + " << n.newton_steps << " Newton steps, " << n.krylov_iterations
+                 << " FGMRES, " << n.residual_evaluations << " R, " << n.linear_iterations << " CG, drop " << n.residual_drop
+                 << ", " << n.newton_status << "; max |Φ_N − Φ_P| " << difference);
+  CHECK(p.converged);
+  CHECK(n.converged);
+  CHECK_FALSE(n.diverged);
+  CHECK(n.newton_status == "converged");
+  CHECK(n.iterations == 3);
+  CHECK(n.newton_steps >= 1);
+  CHECK(p.newton_status.empty());
+  CHECK(p.newton_steps == 0);
+  CHECK(difference <= 1e-8);
+  CHECK(n.max_local_mach == Approx(p.max_local_mach).epsilon(1e-8));
+  // Newton alone (no Picard steps first) from the freestream Φ = x against the fixed band values
+  // (they jump from it by O(R³/r²) at the band): as field_solver's Newton found with fixed box
+  // values (field_solver.hpp "Newton"), it stalls (measured: the default 30-step budget spent,
+  // 81 FGMRES, the field still 0.28 from Picard's); the line search keeps |R| below its start.
+  // Hence picard_iterations = 3. Here 10 steps (time).
+  band_field_settings alone = newton_on(s);
+  alone.newton.picard_iterations = 0;
+  alone.newton.krylov.max_iterations = 10;
+  band_field direct(grid, sphere, alone);
+  direct.set_dirichlet_potentials(values_at(direct, sphere_potential));
+  const band_field_diagnostics d = direct.solve();
+  INFO("Newton alone: " << d.newton_steps << " steps, " << d.krylov_iterations << " FGMRES, " << d.newton_status
+                        << ", max |Φ − Φ_P| " << field_difference(picard, direct));
+  CHECK(d.iterations == 0);
+  CHECK_FALSE(d.diverged);
+  CHECK(d.residual_drop < 1.0);
+  if (d.converged) CHECK(field_difference(picard, direct) <= 1e-8);
+  // a warm start at the converged field: no step at all
+  newton.set_dirichlet_potentials(values_at(newton, sphere_potential));
+  const band_field_diagnostics again = newton.solve();
+  CHECK(again.converged);
+  CHECK(again.iterations == 0);
+  CHECK(again.newton_steps == 0);
+}
+
+TEST_CASE("shock diagnostics on a lattice: the transition, its window, the downstream Mach, the warning",
+          "[band_field][band_newton]") {
+  // A prescribed Mach lattice with the answer known by construction (shock_diagnostics.hpp's
+  // definition): on the line j = k = 10 the run 1.05, 1.1, 1.2, 1.25, 1.15 (i = 5..9) then 0.85,
+  // 0.8: one transition at i = 9 → 10, M_s = 1.25 (i = 8, inside the 3-cell window), M₂ = 0.8;
+  // on the line j = 4 a run 1.4 (i = 3), 1.02 (i = 4..7), 0.9: its M_s is 1.02 (the 1.4 lies 4
+  // cells before the transition, outside the window), so the largest stays 1.25; on the line
+  // j = 14 a supersonic cell before a solid one (−1): no transition.
+  const box_grid g = cube(1.0, 0.1);
+  std::vector<double> mach(static_cast<std::size_t>(g.cell_count()), 0.8);
+  auto at = [&](int i, int j, int k) -> double& { return mach[static_cast<std::size_t>(g.index(i, j, k))]; };
+  const double run[] = {1.05, 1.1, 1.2, 1.25, 1.15, 0.85};
+  for (int i = 0; i < 6; ++i) at(5 + i, 10, 10) = run[i];
+  at(3, 4, 10) = 1.4;
+  for (int i = 4; i <= 7; ++i) at(i, 4, 10) = 1.02;
+  at(8, 4, 10) = 0.9;
+  at(12, 14, 3) = 1.1;
+  at(13, 14, 3) = -1.0;
+  shock_report r;
+  locate_shocks(g, mach, 3, r);
+  CHECK(r.transitions == 2);
+  CHECK(r.shock_mach == 1.25);
+  CHECK(r.downstream_mach == 0.8);
+  CHECK((r.shock_point - Eigen::Vector3d(0.0, 0.05, 0.05)).norm() < 1e-12);  // between i = 9 and 10
+  shock_report wide;
+  locate_shocks(g, mach, 5, wide);  // the window now reaches the 1.4
+  CHECK(wide.shock_mach == 1.4);
+  CHECK_THROWS_WITH(locate_shocks(g, std::vector<double>(3, 0.0), 3, r), Catch::Contains("shock_diagnostics.cell_mach"));
+  CHECK_FALSE(validity_warning(r).has_value());  // 1.25 against the default 1.3
+  r.validity_shock_mach = 1.2;
+  const auto warning = validity_warning(r);
+  REQUIRE(warning.has_value());
+  CHECK_THAT(*warning, Catch::Contains("shock Mach 1.25 (at x 0.00 m, y 0.05 m, z 0.05 m") && Catch::Contains("exceeds 1.20"));
+}
+
+namespace coupled {
+namespace panel = storesep::aero::panel;
+
+/// The panel method's sphere (`rings` × 2 `rings` panels) coupled with the band field on the
+/// box ±2R of cells h (field_panel_test.cpp's Janzen–Rayleigh case), Picard or Newton in the band.
+struct sphere_run {
+  field_panel_result result;
+  shock_report shock;
+  double equator_speed = 0.0;  ///< q_eq/V∞ from the panels' surface velocity
+  double seconds = 0.0;
+};
+sphere_run sphere(double mach, int rings, double h, bool newton) {
+  const panel::surface_mesh mesh = storesep::test::solver_meshes::spheroid(1.0, 1.0, rings, 2 * rings);
+  const panel::panel_method pm(mesh, mach);
+  field_panel_settings s;
+  s.airspeed = 50.0;
+  // The sphere's loads are zero by symmetry: their changes are round-off (1e-12–1e-7 of the
+  // 1e-3 floor), so the load-change divergence guard compares noise; off here.
+  s.divergence_factor = 1e300;
+  s.band.newton.enabled = newton;
+  box_grid_settings g;
+  g.spacing = h;
+  g.stretch_mach = mach;
+  g.lower = Eigen::Vector3d::Constant(-2.0);
+  g.upper = Eigen::Vector3d::Constant(2.0);
+  const auto start = std::chrono::steady_clock::now();
+  field_panel_solver fp(pm, solver_placement{}, g, s);
+  sphere_run out;
+  out.result = fp.solve();
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.shock = shock_diagnostics(fp.band());
+  std::vector<surface_sample> samples;
+  for (std::size_t i = 0; i < pm.physical_panels().size(); ++i) {
+    surface_sample p{};
+    p.normal = p.wall = p.velocity = Eigen::Vector3d::Zero();
+    p.point = pm.physical_panels()[i].centroid;
+    p.speed = out.result.panels.surface_velocity.col(static_cast<Eigen::Index>(i)).norm() / s.airspeed;
+    samples.push_back(p);
+  }
+  out.equator_speed = storesep::test::fp3d::equator_speed(samples);
+  return out;
+}
+
+/// The Janzen–Rayleigh slope b of q_eq = a + b M² + c M⁴ through three Mach numbers.
+double slope(int rings, double h, bool newton, int& outer, bool& converged) {
+  std::vector<double> m2, q;
+  for (double mach : {0.1, 0.175, 0.25}) {
+    const sphere_run r = sphere(mach, rings, h, newton);
+    outer = std::max(outer, r.result.diagnostics.outer_iterations);
+    converged = converged && r.result.diagnostics.status == field_panel_status::converged;
+    m2.push_back(mach * mach);
+    q.push_back(r.equator_speed);
+  }
+  return storesep::test::fp3d::polynomial_fit(m2, q, 2)[1];
+}
+}  // namespace coupled
+
+TEST_CASE("band field newton: the coupled sphere's Janzen-Rayleigh slope is Picard's",
+          "[band_field][band_newton][coarse_under_sanitizers]") {
+  // Newton solves the band's equations that Picard solves, to the same 1e-8 residual drop, so
+  // the coupled loop sees the same G_nl (to ~1e-8 of it) and stops in the same outer iteration:
+  // the slope must agree far inside its discretisation error (field_panel_test.cpp: −5.4 % at
+  // 1,152 panels, R/6). Here 512 panels, R/4 (cheap): measured 0.260487 both ways (6 outer
+  // iterations each), a difference of 7.3e-10 (2.8e-9 relative); asked 1e-6 relative. The
+  // figure at the reference grid behind "[band_newton_slow]".
+  const int rings = full_or_coarse(16, 9);
+  const double h = full_or_coarse(0.25, 1.0 / 3.0);
+  int outer_p = 0, outer_n = 0;
+  bool conv_p = true, conv_n = true;
+  const double bp = coupled::slope(rings, h, false, outer_p, conv_p), bn = coupled::slope(rings, h, true, outer_n, conv_n);
+  INFO(2 * rings * rings << " panels, h = R/" << 1.0 / h << ": slope Picard " << bp << " (" << outer_p << " outer), Newton "
+                         << bn << " (" << outer_n << " outer); Janzen-Rayleigh 0.31307; difference " << bn - bp);
+  CHECK(conv_p);
+  CHECK(conv_n);
+  CHECK(outer_n == outer_p);
+  CHECK(std::abs(bn - bp) <= 1e-6 * bp);
+}
+
+TEST_CASE("band field newton: the coupled sphere's Janzen-Rayleigh slope at 1,152 panels, R/6 (the figure)",
+          "[.slow][band_newton_slow]") {
+  int outer_p = 0, outer_n = 0;
+  bool conv_p = true, conv_n = true;
+  const double bp = coupled::slope(24, 1.0 / 6.0, false, outer_p, conv_p), bn = coupled::slope(24, 1.0 / 6.0, true, outer_n, conv_n);
+  INFO("slope Picard " << bp << " (" << outer_p << " outer), Newton " << bn << " (" << outer_n
+                       << " outer); Janzen-Rayleigh 0.31307; difference " << bn - bp);
+  CHECK(conv_p);
+  CHECK(conv_n);
+  CHECK(std::abs(bn - bp) <= 1e-5 * bp);
+  CHECK(bn == Approx(551.0 / 1760.0).epsilon(0.07));
+}
+
+namespace coupled {
+/// report 000's wing case of field_panel_test.cpp (a tapered, swept NACA 0012, 8 × 4 panels per
+/// side, α 4°) at M∞ `mach` on the box 3.6 × 4.2 × 2.4 m of cells h, Picard or Newton in the band.
+struct wing_run {
+  field_panel_result result;
+  shock_report shock, strict;  ///< strict: judged against M_s 1.05
+  std::vector<double> cell_mach;
+  double seconds = 0.0;
+};
+wing_run wing(double mach, double h, bool newton) {
+  const panel::panel_method pm(storesep::test::solver_meshes::wing(1.0, 0.6, 1.5, 0.3, 0.12, 8, 4), mach);
+  const solver_placement place = solver_placement::for_flight(4.0 * std::numbers::pi / 180.0, 0.0, Eigen::Vector3d(-0.5, 0.0, 0.0));
+  field_panel_settings s;
+  s.airspeed = 100.0;
+  s.reference_area = 2.4;
+  s.reference_length = 0.8;
+  s.band.newton.enabled = newton;
+  box_grid_settings g;
+  g.spacing = h;
+  g.stretch_mach = mach;
+  g.lower = Eigen::Vector3d(-1.8, -2.1, -1.2);
+  g.upper = Eigen::Vector3d(1.8, 2.1, 1.2);
+  const auto start = std::chrono::steady_clock::now();
+  field_panel_solver fp(pm, place, g, s);
+  wing_run out;
+  out.result = fp.solve();
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.shock = shock_diagnostics(fp.band());
+  shock_diagnostic_settings strict;
+  strict.validity_shock_mach = 1.05;
+  out.strict = shock_diagnostics(fp.band(), strict);
+  out.cell_mach = band_cell_mach(fp.band());
+  return out;
+}
+
+std::string history(const field_panel_diagnostics& d) {
+  std::ostringstream os;
+  for (const auto& it : d.history)
+    if (it.band.iterations + it.band.newton_steps > 0)
+      os << " [" << it.load_change << ": " << it.band.iterations << " + " << it.band.newton_steps << "]";
+  return os.str();
+}
+}  // namespace coupled
+
+TEST_CASE("band field newton: the coupled wing at M 0.85 with its supersonic pockets and shocks",
+          "[band_field][band_newton][coarse_under_sanitizers]") {
+  // The wing of field_panel_test.cpp at M 0.85 (α 4°, h = 0.2 m, 1/5 of the root chord): a
+  // supersonic pocket on each upper side, closed by a shock. Measured (Release): 21 outer
+  // iterations both ways, C_Fz and every outer load change equal to the printed digits; the
+  // band's first solve (from the freestream) 67 Picard iterations against 3 + 6 Newton steps,
+  // later ones 23–63 Picard against 3 + 2 or 3 + 3; max local Mach 1.162, 126 supersonic cells, shock Mach
+  // 1.162 (downstream 0.80), below the 1.3 of P4 (no warning). The pockets mirror each other
+  // (y → −y); the shock Mach of each is its maximum local Mach (the largest lies in the 3-cell
+  // window before the transition on its x line).
+  const double h = full_or_coarse(0.2, 0.3);
+  const coupled::wing_run r = coupled::wing(0.85, h, true);
+  const auto& d = r.result.diagnostics;
+  const auto hottest = std::max_element(r.cell_mach.begin(), r.cell_mach.end()) - r.cell_mach.begin();
+  box_grid_settings gs;
+  gs.spacing = h;
+  gs.stretch_mach = 0.85;
+  gs.lower = Eigen::Vector3d(-1.8, -2.1, -1.2);
+  gs.upper = Eigen::Vector3d(1.8, 2.1, 1.2);
+  const box_grid grid(gs);
+  const Eigen::Vector3d hot = centre_of(grid, static_cast<int>(hottest));
+  INFO("M 0.85, h = " << h << " m: status " << static_cast<int>(d.status) << ", " << d.outer_iterations << " outer iterations in "
+                      << r.seconds << " s (band " << d.band_seconds << " s); C_Fz " << r.result.loads[2] << "; max local Mach "
+                      << d.max_local_mach << " at " << hot.transpose() << ", " << d.supersonic_cells
+                      << " supersonic cells; shock Mach " << r.shock.shock_mach << " at " << r.shock.shock_point.transpose()
+                      << " (downstream " << r.shock.downstream_mach << ", " << r.shock.transitions << " transitions); warning "
+                      << r.shock.warning.value_or("none") << "; band (Picard + Newton):" << coupled::history(d));
+  CHECK(d.status == field_panel_status::converged);
+  for (const auto& it : d.history)
+    if (it.band.iterations + it.band.newton_steps > 0) {
+      CHECK(it.band.converged);
+      CHECK(it.band.newton_status == "converged");
+    }
+  CHECK(d.supersonic_cells > 0);
+  CHECK(r.shock.shock_mach > 1.0);
+  CHECK(r.shock.downstream_mach < 1.0);
+  CHECK(r.shock.max_local_mach == d.max_local_mach);
+  CHECK(r.shock.supersonic_cells == d.supersonic_cells);
+  CHECK(r.shock.shock_mach == r.shock.max_local_mach);
+  // the hottest cell sits on a shock's x line (one of the mirror pockets), within the window before it
+  CHECK(std::abs(std::abs(hot.y()) - std::abs(r.shock.shock_point.y())) < 1e-9);
+  CHECK(std::abs(hot.z() - r.shock.shock_point.z()) < 1e-9);
+  CHECK(r.shock.shock_point.x() - hot.x() > 0.0);
+  CHECK(r.shock.shock_point.x() - hot.x() < 3.0 * grid.spacing().x());
+  CHECK_FALSE(r.shock.warning.has_value());
+  // the validity warning (P4) on the band's report, at a threshold below this shock
+  REQUIRE(r.strict.warning.has_value());
+  std::ostringstream named;
+  named << std::fixed << std::setprecision(2) << "shock Mach " << r.shock.shock_mach << " ";
+  CHECK_THAT(*r.strict.warning, Catch::Contains(named.str()) && Catch::Contains("exceeds 1.05") &&
+                                    Catch::Contains("outside its validity"));
+}
+
+TEST_CASE("band field newton: the coupled wing, Picard against Newton (the figures)", "[.slow][band_newton_slow]") {
+  for (double h : {0.2, 0.1})
+    for (double mach : {0.8, 0.85}) {
+      const coupled::wing_run p = coupled::wing(mach, h, false), n = coupled::wing(mach, h, true);
+      WARN("wing M " << mach << ", h " << h << ": Picard " << p.result.diagnostics.outer_iterations << " outer, "
+                     << p.seconds << " s (band " << p.result.diagnostics.band_seconds << " s), C_Fz " << p.result.loads[2]
+                     << "; Newton " << n.result.diagnostics.outer_iterations << " outer, " << n.seconds << " s (band "
+                     << n.result.diagnostics.band_seconds << " s), C_Fz " << n.result.loads[2] << "; max Mach "
+                     << n.result.diagnostics.max_local_mach << ", " << n.result.diagnostics.supersonic_cells
+                     << " supersonic, shock Mach " << n.shock.shock_mach << " (downstream " << n.shock.downstream_mach
+                     << ")\n  Picard:" << coupled::history(p.result.diagnostics) << "\n  Newton:" << coupled::history(n.result.diagnostics));
+      CHECK(p.result.diagnostics.status == field_panel_status::converged);
+      CHECK(n.result.diagnostics.status == field_panel_status::converged);
+      CHECK(n.result.loads[2] == Approx(p.result.loads[2]).epsilon(1e-6));
+    }
 }
 
 }  // namespace STORESEP_UNITY_ID

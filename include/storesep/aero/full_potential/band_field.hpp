@@ -62,8 +62,36 @@
 /// same cell layout i + n_x (j + n_y k); a per-volume density, the same number in either frame).
 /// `nonlinear = false`: ρ̃ ≡ κ, the operator is L_PG exactly and G_nl ≡ 0.
 ///
+/// Newton (`settings.newton`, default off: Picard, every earlier result unchanged): Jacobian-free
+/// Newton–Krylov (core/newton_krylov.hpp; field_solver.hpp "Newton" without the Kutta rows, which
+/// live in the panels here). The state is Φ of the unknowns, R(x) evaluate()'s mass residuals:
+/// the equations Picard converges, so both reach one discrete solution (tested: the fields within
+/// 1e-8). The stop is Picard's (|R|₂ ≤ residual_drop |R₀|₂, at every accepted iterate). The
+/// preconditioner is one Picard linear step, z = −L⁻¹ v (R ≈ −L δΦ with L the frozen-density
+/// operator), L assembled at each Newton iterate, CG at the loose `preconditioner_tolerance`
+/// (1e-2) with the incomplete Cholesky of the Newton solve's first operator; the finite-difference
+/// J v brings in what L leaves out (∂ρ/∂∇Φ, the upwind bias). `picard_iterations` (3) Picard
+/// steps first: from the freestream against fixed Dirichlet values Newton alone stalls (the
+/// M 0.5 sphere: 30 steps spent, where 3 Picard steps then 3 Newton steps converge), as
+/// field_solver's author found with fixed box values. Diagnostics: `iterations` counts the
+/// Picard steps, `newton_steps`, `krylov_iterations`, `residual_evaluations` and
+/// `newton_status` the JFNK's; `diverged` is a non-finite residual or |R| above 1e6 |R₀|.
+/// Measured (Release; band_field_test.cpp "[band_newton]"): M 0.5 sphere (R/6, 27,000 cells)
+/// 3 + 3 against Picard's 13; the coupled wing of field_panel_test.cpp at M 0.85, h = 0.2 m (126
+/// supersonic cells, shock Mach 1.16): first solve 3 + 6 against 67 Picard iterations, later
+/// ones 3 + 3 against 23–63, the outer loop (21 iterations) and C_Fz unchanged; the band's time
+/// 1.55 s against 1.93 s (M 0.8: 0.92 s against 1.69 s); at h = 0.1 m, M 0.8 (320 supersonic
+/// cells, shock Mach 1.22): first solve 3 + 7 against 64, 25 outer iterations both, the band
+/// 27 s against 37 s (wall times on a shared 2-core machine: the ratios, not the seconds; the
+/// wing's figures: "[band_newton_slow]"). Not a case for either: the
+/// incompressible sphere field as the band above M∞ ≈ 0.6 (the band then asks a mass flux the
+/// sonic throat cannot pass, ρq being largest at M = 1): Picard and Newton both fail, the local
+/// Mach runs away.
+/// Shock diagnostics: shock_diagnostics.hpp (`shock_diagnostics(const band_field&)`: the unknown
+/// cells as control volumes, field_solver's definition of the shock Mach and the P4 warning).
+///
 /// Not built: symmetry planes (refused), parallel loops (`threads` is accepted and unused: every
-/// result is the serial one), the shock Mach number (shock_diagnostics.hpp works on field_solver).
+/// result is the serial one).
 ///
 /// Measured (tests/aero_full_potential/band_field_test.cpp, Release):
 ///  - M 0, the unit sphere (1280 flat triangles) with the exact Dirichlet band, box ±2R: max
@@ -93,8 +121,34 @@
 #include "storesep/aero/full_potential/isentropic_density.hpp"
 #include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
+#include "storesep/core/newton_krylov.hpp"
 
 namespace storesep::aero::full_potential {
+
+/// The Newton mode of `band_field::solve()` ("Newton" in the file comment; field_solver's
+/// `field_newton_settings` without the Kutta rows).
+struct band_newton_settings {
+  bool enabled = false;                    ///< false: Picard (every earlier result unchanged)
+  double preconditioner_tolerance = 1e-2;  ///< η of the CG inside each preconditioner application
+  /// Picard iterations before the Newton steps (with the fixed Dirichlet values Newton alone can
+  /// stall from a far start: field_solver.hpp "Newton"); 0: none.
+  int picard_iterations = 3;
+  /// The JFNK's own budget and tolerances (its stop is band_field's: `residual_drop`).
+  newton_krylov_settings krylov = [] {
+    newton_krylov_settings k;
+    k.max_iterations = 30;
+    k.restart = 30;
+    k.max_linear_iterations = 60;
+    return k;
+  }();
+
+  void validate(const std::string& path) const {
+    require(preconditioner_tolerance > 0.0 && preconditioner_tolerance < 1.0, path + ".preconditioner_tolerance",
+            preconditioner_tolerance, "in (0, 1)");
+    require(picard_iterations >= 0, path + ".picard_iterations", picard_iterations, ">= 0");
+    krylov.validate(path + ".krylov");
+  }
+};
 
 struct band_field_settings {
   double mach = 0.0;                ///< M∞ (subsonic); the grid's stretch must be √(1 − M∞²)
@@ -111,6 +165,8 @@ struct band_field_settings {
   int threads = 1;                  ///< accepted, unused: the loops are serial
   /// Refused above this many cell–triangle distance tests (the triangles' padded boxes).
   double classification_budget = 5e8;
+  /// Newton–Krylov instead of Picard (default off).
+  band_newton_settings newton;
 
   void validate(const std::string& path) const {
     require(mach >= 0.0 && mach < 1.0, path + ".mach", mach, "in [0, 1) (a subsonic freestream)");
@@ -125,17 +181,23 @@ struct band_field_settings {
     require(max_linear_iterations >= 1, path + ".max_linear_iterations", max_linear_iterations, ">= 1");
     require(threads >= 1, path + ".threads", threads, ">= 1");
     require(classification_budget > 0.0, path + ".classification_budget", classification_budget, "> 0");
+    newton.validate(path + ".newton");
   }
 };
 
 struct band_field_diagnostics {
-  int iterations = 0;            ///< Picard iterations of the last solve()
-  int linear_iterations = 0;     ///< conjugate-gradient iterations of the last solve()
+  int iterations = 0;            ///< Picard iterations of the last solve() (Newton: those before it)
+  int linear_iterations = 0;     ///< conjugate-gradient iterations of the last solve() (all)
   double residual_drop = 1.0;    ///< final |R|₂ / |R₀|₂
   bool converged = false;
   bool diverged = false;         ///< |R|₂ not finite, or above 1e6 |R₀|₂
   double max_local_mach = 0.0;   ///< over the unknown cells' centred velocities
   int supersonic_cells = 0;      ///< unknown cells with local Mach > 1
+  // The Newton mode (settings.newton; zero and empty under Picard).
+  int newton_steps = 0;          ///< accepted Newton steps
+  int krylov_iterations = 0;     ///< FGMRES iterations
+  int residual_evaluations = 0;  ///< evaluations of R (Jacobian–vector products, line search)
+  std::string newton_status;     ///< newton_krylov's status (empty: Picard, or Picard's divergence)
 };
 
 /// Net mass outflow through a closed surface of faces, and its inflow alone (its scale).
@@ -218,7 +280,11 @@ class band_field {
   };
   STORESEP_DECL void evaluate();
   STORESEP_DECL void assemble();
-  STORESEP_DECL int conjugate_gradient(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  /// Picard iterations from the current field, at most `budget`; returns the final |R|₂.
+  STORESEP_DECL double picard(int budget, band_field_diagnostics& out);
+  STORESEP_DECL band_field_diagnostics solve_newton();
+  STORESEP_DECL void field_figures(band_field_diagnostics& out) const;
+  STORESEP_DECL int conjugate_gradient(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) const;
   STORESEP_DECL void require_values(const char* what) const;
 
   box_grid grid_;

@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// Issue 11 stage 2 "Diagnostics" (the design brief §5, pitfall P4): the supersonic region and
-/// the shocks of a solved `field_solver`, and the full potential's validity warning.
+/// the shocks of a solved `field_solver` or `band_field` (the coupled method's field), and the
+/// full potential's validity warning. The shock search works on a lattice of cell Mach numbers
+/// (`locate_shocks`), which both solvers fill.
 ///
 /// The local Mach number of a control volume: the wall fit's (`field_solver::surface`) for a
 /// cut one — its centred velocity is first order and high (field_solver.hpp: 1.04 against the
@@ -29,6 +31,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <optional>
@@ -36,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "storesep/aero/full_potential/band_field.hpp"
 #include "storesep/aero/full_potential/field_solver.hpp"
 #include "storesep/core/error.hpp"
 
@@ -104,26 +108,18 @@ inline std::vector<double> control_volume_mach(const field_solver& solver) {
   return mach;
 }
 
-/// Maximum local Mach, supersonic cells, the shock Mach and the validity warning of the
-/// solver's current field.
-inline shock_report shock_diagnostics(const field_solver& solver, const shock_diagnostic_settings& settings = {}) {
-  settings.validate("shock_diagnostics");
-  const std::vector<double> mach = control_volume_mach(solver);
-  const box_grid& g = solver.cells().grid();
-  shock_report r;
-  r.validity_shock_mach = settings.validity_shock_mach;
-  for (double m : mach) {
-    r.max_local_mach = std::max(r.max_local_mach, m);
-    if (m > 1.0) ++r.supersonic_cells;
-  }
-  const int nx = g.count(0), w = settings.upstream_cells;
-  std::vector<double> line(static_cast<std::size_t>(nx));  // M along the line, −1 in a solid cell
+/// The shock figures of a lattice of local Mach numbers: `cell_mach` per box cell of `g` (its
+/// layout i + n_x (j + n_y k)), negative where no fluid control volume is. Fills
+/// `transitions`, `shock_mach`, `downstream_mach` and `shock_point` of `r` (the definition in
+/// the file comment; both solvers' diagnostics use it).
+inline void locate_shocks(const box_grid& g, const std::vector<double>& cell_mach, int upstream_cells, shock_report& r) {
+  require(static_cast<int>(cell_mach.size()) == g.cell_count(), "shock_diagnostics.cell_mach", cell_mach.size(),
+          "one Mach number per box cell (" + std::to_string(g.cell_count()) + ")");
+  const int nx = g.count(0), w = upstream_cells;
+  std::vector<double> line(static_cast<std::size_t>(nx));  // M along the line, < 0 off the fluid
   for (int k = 0; k < g.count(2); ++k)
     for (int j = 0; j < g.count(1); ++j) {
-      for (int i = 0; i < nx; ++i) {
-        const int a = solver.active(g.index(i, j, k));
-        line[static_cast<std::size_t>(i)] = a >= 0 ? mach[static_cast<std::size_t>(a)] : -1.0;
-      }
+      for (int i = 0; i < nx; ++i) line[static_cast<std::size_t>(i)] = cell_mach[static_cast<std::size_t>(g.index(i, j, k))];
       for (int i = 0; i + 1 < nx; ++i) {
         const double up = line[static_cast<std::size_t>(i)], down = line[static_cast<std::size_t>(i + 1)];
         if (!(up > 1.0 && down >= 0.0 && down <= 1.0)) continue;
@@ -140,6 +136,55 @@ inline shock_report shock_diagnostics(const field_solver& solver, const shock_di
         r.shock_point = 0.5 * (g.centre(i, j, k) + g.centre(i + 1, j, k));
       }
     }
+}
+
+/// Maximum local Mach, supersonic cells, the shock Mach and the validity warning of the
+/// solver's current field.
+inline shock_report shock_diagnostics(const field_solver& solver, const shock_diagnostic_settings& settings = {}) {
+  settings.validate("shock_diagnostics");
+  const std::vector<double> mach = control_volume_mach(solver);
+  const box_grid& g = solver.cells().grid();
+  shock_report r;
+  r.validity_shock_mach = settings.validity_shock_mach;
+  for (double m : mach) {  // per control volume (a merged sliver's cells share their host's)
+    r.max_local_mach = std::max(r.max_local_mach, m);
+    if (m > 1.0) ++r.supersonic_cells;
+  }
+  std::vector<double> cell_mach(static_cast<std::size_t>(g.cell_count()), -1.0);
+  for (int c = 0; c < g.cell_count(); ++c) {
+    const int a = solver.active(c);
+    if (a >= 0) cell_mach[static_cast<std::size_t>(c)] = mach[static_cast<std::size_t>(a)];
+  }
+  locate_shocks(g, cell_mach, settings.upstream_cells, r);
+  r.warning = validity_warning(r);
+  return r;
+}
+
+/// The local Mach number per box cell of a band_field: the unknown cells' centred velocities
+/// (the Mach numbers of band_field_diagnostics), −1 at the Dirichlet and interior cells.
+inline std::vector<double> band_cell_mach(const band_field& field) {
+  const isentropic_gas gas{field.settings().mach, field.settings().gamma};
+  std::vector<double> mach(static_cast<std::size_t>(field.grid().cell_count()), -1.0);
+  for (int a = 0; a < field.unknown_count(); ++a) {
+    const int c = field.unknown_cell(a);
+    mach[static_cast<std::size_t>(c)] = std::sqrt(gas.local_mach_squared(field.velocity(c).squaredNorm()));
+  }
+  return mach;
+}
+
+/// The same figures for the coupled method's field (band_field.hpp): its unknown cells are the
+/// control volumes; the band (the body's and the wakes' cells) takes no part, so a shock is
+/// found where it stands off the band by at least a cell.
+inline shock_report shock_diagnostics(const band_field& field, const shock_diagnostic_settings& settings = {}) {
+  settings.validate("shock_diagnostics");
+  const std::vector<double> mach = band_cell_mach(field);
+  shock_report r;
+  r.validity_shock_mach = settings.validity_shock_mach;
+  for (double m : mach) {
+    r.max_local_mach = std::max(r.max_local_mach, m);
+    if (m > 1.0) ++r.supersonic_cells;
+  }
+  locate_shocks(field.grid(), mach, settings.upstream_cells, r);
   r.warning = validity_warning(r);
   return r;
 }

@@ -347,9 +347,9 @@ STORESEP_DECL void band_field::assemble() {
 
 // Preconditioned CG written out (field_solver::conjugate_gradient's loop): the solve keeps its
 // first iteration's incomplete Cholesky for the later frozen-density operators.
-STORESEP_DECL int band_field::conjugate_gradient(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+STORESEP_DECL int band_field::conjugate_gradient(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) const {
   x = Eigen::VectorXd::Zero(b.size());
-  const double target = s_.linear_tolerance * b.norm();
+  const double target = tolerance * b.norm();
   if (target == 0.0) return 0;
   Eigen::VectorXd r = b, z = preconditioner_.solve(r), p = z, ap(b.size());
   double rz = r.dot(z);
@@ -369,12 +369,22 @@ STORESEP_DECL int band_field::conjugate_gradient(const Eigen::VectorXd& b, Eigen
 
 STORESEP_DECL band_field_diagnostics band_field::solve() {
   require_values("solve");
+  if (s_.newton.enabled) return solve_newton();
   band_field_diagnostics out;
+  const double norm = picard(s_.max_iterations, out);
+  out.converged = norm <= s_.residual_drop * reference_residual_;
+  out.diverged = !(norm <= 1e6 * reference_residual_);
+  out.residual_drop = norm / reference_residual_;
+  field_figures(out);
+  return out;
+}
+
+STORESEP_DECL double band_field::picard(int budget, band_field_diagnostics& out) {
   evaluate();
   double norm = residual_.norm();
   const double stop = s_.residual_drop * reference_residual_;
   Eigen::VectorXd step;
-  for (int it = 0; it < s_.max_iterations && std::isfinite(norm); ++it) {
+  for (int it = 0; it < budget && std::isfinite(norm); ++it) {
     if (norm <= stop) break;
     assemble();
     if (it == 0) {
@@ -382,21 +392,74 @@ STORESEP_DECL band_field_diagnostics band_field::solve() {
       require(preconditioner_.info() == Eigen::Success, "band_field", "incomplete Cholesky failed",
               "a positive definite frozen-density operator");
     }
-    out.linear_iterations += conjugate_gradient(residual_, step);
+    out.linear_iterations += conjugate_gradient(residual_, step, s_.linear_tolerance);
     phi_ += step;
     evaluate();
     norm = residual_.norm();
     out.iterations = it + 1;
     if (!(norm <= 1e6 * reference_residual_)) break;
   }
-  out.converged = norm <= stop;
-  out.diverged = !(norm <= 1e6 * reference_residual_);
-  out.residual_drop = norm / reference_residual_;
+  return norm;
+}
+
+STORESEP_DECL void band_field::field_figures(band_field_diagnostics& out) const {
   for (double m2 : mach2_) {
     const double mach = std::sqrt(m2);
     out.max_local_mach = std::max(out.max_local_mach, mach);
     if (mach > 1.0) ++out.supersonic_cells;
   }
+}
+
+// The Newton mode (band_field.hpp "Newton"): x = Φ of the unknowns, R(x) = evaluate()'s mass
+// residuals (Picard's equations), the preconditioner one Picard linear step, z = −L⁻¹ v (L the
+// frozen-density operator at the current iterate: R ≈ −L δΦ), core/newton_krylov.hpp for the rest.
+STORESEP_DECL band_field_diagnostics band_field::solve_newton() {
+  band_field_diagnostics out;
+  const double stop = s_.residual_drop * reference_residual_;
+  if (s_.newton.picard_iterations > 0) {  // Picard first, with the settings' own stop
+    const double norm = picard(s_.newton.picard_iterations, out);
+    if (!(norm <= 1e6 * reference_residual_)) {
+      out.diverged = true;
+      out.residual_drop = norm / reference_residual_;
+      field_figures(out);
+      return out;
+    }
+  }
+  auto residual = [&](const Eigen::VectorXd& v) {
+    phi_ = v;
+    evaluate();
+    return residual_;
+  };
+  auto precondition = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd z;
+    out.linear_iterations += conjugate_gradient(v, z, s_.newton.preconditioner_tolerance);
+    return Eigen::VectorXd(-z);
+  };
+  bool first = true;
+  newton_krylov_hooks hooks;
+  hooks.update = [&](const Eigen::VectorXd&, const Eigen::VectorXd&) {  // the density of x (the last R)
+    assemble();
+    if (!first) return;
+    first = false;
+    preconditioner_.compute(operator_);
+    require(preconditioner_.info() == Eigen::Success, "band_field", "incomplete Cholesky failed",
+            "a positive definite frozen-density operator");
+  };
+  hooks.converged = [&](const Eigen::VectorXd&, const Eigen::VectorXd& r) { return r.norm() <= stop; };
+  newton_krylov_settings krylov = s_.newton.krylov;
+  krylov.tolerance = 0.0;  // the stop is the predicate's
+  Eigen::VectorXd x = phi_;
+  const newton_krylov_result result = newton_krylov(residual, precondition, x, krylov, hooks);
+  // The last call of R was at x: the field's state is x's.
+  const double norm = residual_.norm();
+  out.newton_steps = result.iterations;
+  out.krylov_iterations = result.linear_iterations;
+  out.residual_evaluations = result.residual_evaluations;
+  out.newton_status = to_string(result.status);
+  out.converged = result.converged();
+  out.diverged = result.status == newton_krylov_status::non_finite || !(norm <= 1e6 * reference_residual_);
+  out.residual_drop = norm / reference_residual_;
+  field_figures(out);
   return out;
 }
 
