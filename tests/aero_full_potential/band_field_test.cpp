@@ -493,6 +493,7 @@ TEST_CASE("band field newton: the M 0.5 sphere's field equals Picard's", "[band_
   CHECK(n.newton_status == "converged");
   CHECK(n.iterations == 3);
   CHECK(n.newton_steps >= 1);
+  CHECK(n.iterations + n.newton_steps < p.iterations);
   CHECK(p.newton_status.empty());
   CHECK(p.newton_steps == 0);
   CHECK(difference <= 1e-8);
@@ -725,11 +726,12 @@ TEST_CASE("band field newton: the coupled wing at M 0.85 with its supersonic poc
       CHECK(it.band.converged);
       CHECK(it.band.newton_status == "converged");
     }
+  CHECK(r.shock.max_local_mach == d.max_local_mach);
+  CHECK(r.shock.supersonic_cells == d.supersonic_cells);
+  if (coarse_under_sanitizers) return;  // h = 0.3 m: the pocket need not be resolved
   CHECK(d.supersonic_cells > 0);
   CHECK(r.shock.shock_mach > 1.0);
   CHECK(r.shock.downstream_mach < 1.0);
-  CHECK(r.shock.max_local_mach == d.max_local_mach);
-  CHECK(r.shock.supersonic_cells == d.supersonic_cells);
   CHECK(r.shock.shock_mach == r.shock.max_local_mach);
   // the hottest cell sits on a shock's x line (one of the mirror pockets), within the window before it
   CHECK(std::abs(std::abs(hot.y()) - std::abs(r.shock.shock_point.y())) < 1e-9);

@@ -115,6 +115,7 @@ inline std::vector<double> control_volume_mach(const field_solver& solver) {
 inline void locate_shocks(const box_grid& g, const std::vector<double>& cell_mach, int upstream_cells, shock_report& r) {
   require(static_cast<int>(cell_mach.size()) == g.cell_count(), "shock_diagnostics.cell_mach", cell_mach.size(),
           "one Mach number per box cell (" + std::to_string(g.cell_count()) + ")");
+  require(upstream_cells >= 1, "shock_diagnostics.upstream_cells", upstream_cells, ">= 1");
   const int nx = g.count(0), w = upstream_cells;
   std::vector<double> line(static_cast<std::size_t>(nx));  // M along the line, < 0 off the fluid
   for (int k = 0; k < g.count(2); ++k)
