@@ -748,8 +748,9 @@ TEST_CASE("band field newton: the coupled wing at M 0.85 with its supersonic poc
 }
 
 TEST_CASE("band field newton: the coupled wing, Picard against Newton (the figures)", "[.slow][band_newton_slow]") {
-  for (double h : {0.2, 0.1})
-    for (double mach : {0.8, 0.85}) {
+  // h = 0.1 m at M 0.85 is left out: over 10 CPU-minutes for the pair.
+  const std::vector<std::pair<double, double>> cases{{0.2, 0.8}, {0.2, 0.85}, {0.1, 0.8}};
+  for (const auto& [h, mach] : cases) {
       const coupled::wing_run p = coupled::wing(mach, h, false), n = coupled::wing(mach, h, true);
       WARN("wing M " << mach << ", h " << h << ": Picard " << p.result.diagnostics.outer_iterations << " outer, "
                      << p.seconds << " s (band " << p.result.diagnostics.band_seconds << " s), C_Fz " << p.result.loads[2]
