@@ -26,7 +26,7 @@
 ///   converged after one iteration. Other statuses: `iteration_budget` (the last iterate is
 ///   returned, flagged) and `diverged` (a non-finite load or source, the band's own divergence,
 ///   or, from the fourth iteration, a load change above `divergence_factor` × the smallest one
-///   so far); never a silent result. ω = 0.6 by default (the brief's 0.5–0.8; measured below).
+///   so far, floored at `load_tolerance`); never a silent result. ω = 0.6 by default (the brief's 0.5–0.8; measured below).
 ///   `converged` also needs the field solve behind the last G to have met its own stop
 ///   (band_field's residual drop); each iteration's field diagnostics are in the history.
 ///
@@ -101,7 +101,7 @@ struct field_panel_settings {
   double load_floor = 1e-3;
   double potential_tolerance = 1e-4;  ///< max |Δμ| / max |μ| between iterations
   int max_outer_iterations = 30;
-  double divergence_factor = 100.0;  ///< a load change above this × the smallest one: diverged
+  double divergence_factor = 100.0;  ///< a load change above this × max(the smallest one, load_tolerance): diverged
   /// The loads: every component's panels, or the on_store components' only.
   bool store_only = false;
   Eigen::Vector3d moment_reference_A = Eigen::Vector3d::Zero();  ///< [m]

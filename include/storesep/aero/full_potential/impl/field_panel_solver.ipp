@@ -296,7 +296,10 @@ STORESEP_DECL field_panel_result field_panel_solver::solve() {
         d.status = field_panel_status::converged;
         break;
       }
-      if (it > 2 && h.load_change > s_.divergence_factor * smallest_change) {
+      // Against the smallest change so far, floored at the load tolerance: loads that are zero
+      // by symmetry change by round-off, and 100 × round-off is no divergence (the coupled
+      // sphere at M 0.65 was flagged so: 2.7e-7 against 100 × 2.7e-12).
+      if (it > 2 && h.load_change > s_.divergence_factor * std::max(smallest_change, s_.load_tolerance)) {
         d.history.push_back(h);
         d.status = field_panel_status::diverged;
         break;
