@@ -64,23 +64,18 @@ outp="$here/out/generic_store_release_m06_panel"
 # runner refuses a coupling that does not converge (aero.flowfield.full_potential.unconverged
 # "error"); the run is stopped after STORESEP_FP_TIMEOUT seconds (default 1800). Either way the
 # script says so and goes on.
-outfp="$here/out/generic_store_release_fp"
-if timeout "${STORESEP_FP_TIMEOUT:-1800}" "$build/examples/storesep_run" examples/cases/generic_store_release_fp.json --out "$outfp"; then
-  "$here/scripts/plot.sh" "$outfp"
-  gnuplot -e "files='$out/trajectory.csv $outfp/trajectory.csv'; labels='lattice(linear) full-potential'; \
-out='$outfp/fp_overlay.png'; len='$len'; title='generic store release at M 0.95: linear (vortex lattice) and full-potential flowfields'" \
-    "$here/examples/plots/overlay.gp"
-  echo "flagship.sh: wrote $outfp/fp_overlay.png"
-else
-  echo "flagship.sh: the full-potential release at M 0.95 was refused or stopped (the message above); see the case's note" >&2
-fi
-outfp06="$here/out/generic_store_release_m06_fp"
-if timeout "${STORESEP_FP_TIMEOUT:-1800}" "$build/examples/storesep_run" examples/cases/generic_store_release_m06_fp.json --out "$outfp06"; then
-  "$here/scripts/plot.sh" "$outfp06"
-  gnuplot -e "files='$out06/trajectory.csv $outfp06/trajectory.csv'; labels='lattice(linear) full-potential'; \
-out='$outfp06/fp_overlay.png'; len='$len'; title='generic store release at M 0.6: linear (vortex lattice) and full-potential flowfields'" \
-    "$here/examples/plots/overlay.gp"
-  echo "flagship.sh: wrote $outfp06/fp_overlay.png"
-else
-  echo "flagship.sh: the full-potential release at M 0.6 was refused or stopped (the message above)" >&2
-fi
+# fp_release CASE OUT LINEAR_OUT MACH_TEXT: the full-potential release and its overlay on the linear one.
+fp_release() {
+  local case="$1" outdir="$2" linear="$3" mach="$4"
+  if timeout "${STORESEP_FP_TIMEOUT:-1800}" "$build/examples/storesep_run" "$case" --out "$outdir"; then
+    "$here/scripts/plot.sh" "$outdir"
+    gnuplot -e "files='$linear/trajectory.csv $outdir/trajectory.csv'; labels='lattice(linear) full-potential'; \
+out='$outdir/fp_overlay.png'; len='$len'; title='generic store release at M $mach: linear (vortex lattice) and full-potential flowfields'" \
+      "$here/examples/plots/overlay.gp"
+    echo "flagship.sh: wrote $outdir/fp_overlay.png"
+  else
+    echo "flagship.sh: the full-potential release at M $mach was refused or stopped (the message above); see the case's note" >&2
+  fi
+}
+fp_release examples/cases/generic_store_release_fp.json "$here/out/generic_store_release_fp" "$out" 0.95
+fp_release examples/cases/generic_store_release_m06_fp.json "$here/out/generic_store_release_m06_fp" "$out06" 0.6

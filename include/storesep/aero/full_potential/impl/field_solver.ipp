@@ -615,7 +615,10 @@ STORESEP_DECL std::vector<surface_sample> field_solver::surface() const {
   std::vector<Eigen::Vector3d> points;
   std::vector<double> values;
   for (const auto& wall : cells_.walls()) {
-    const auto [ci, cj, ck] = g.ijk(wall.cell);
+    // Plain ints, not a structured binding: the lambda below captures them (clang 14 refuses
+    // a captured binding).
+    const auto cell_ijk = g.ijk(wall.cell);
+    const int ci = cell_ijk[0], cj = cell_ijk[1], ck = cell_ijk[2];
     // A lifting section's sharp trailing edge: the projected point sits on the edge (within a
     // cell of it), where the body's normal is ill-defined; the tangent plane there is the cell's
     // own wall (−W).
