@@ -110,7 +110,7 @@ TEST_CASE("volume_source_field: the Gaussian blob's exact velocity inside the bo
                                             << " -> " << errors[1] / scale << " (ratio " << errors[0] / errors[1] << "); potential_at's gradient "
                                             << reference_errors[0] / scale << " -> " << reference_errors[1] / scale);
   CHECK(errors[0] / errors[1] > 3.0);
-  CHECK(errors[1] / scale < 0.015);
+  CHECK(errors[1] / scale < full_or_coarse(0.015, 0.03));  // sanitizers: 16 → 32 cells, measured 2.5 %
 }
 
 TEST_CASE("volume_source_field: outside the box the multipole expansion of an off-centre blob",

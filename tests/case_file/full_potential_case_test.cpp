@@ -85,8 +85,8 @@ json fp_case() {
                              {"leading_edge_sweep", 45},
                              {"root_leading_edge_station", 0.762 + 1.524 + 0.7366 - 0.38}}})}};
   c["carriage"] = {{"cg_A", {-4.1402 - 1.016, 3.302, 0.3556 + r}}};
-  // Coarser under the sanitizers (tests/support/coarse_settings.hpp): the same code paths.
-  c["aero"]["flowfield"]["full_potential"]["spacing"] = test::full_or_coarse(0.5, 1.0);
+  // The Release spacing under the sanitizers too: 1 m leaves fewer than 4 cells in z.
+  c["aero"]["flowfield"]["full_potential"]["spacing"] = 0.5 /* the Release value: 1 m leaves fewer than 4 cells in z */;
   return c;
 }
 
@@ -117,7 +117,7 @@ TEST_CASE("A case with the coupled full-potential flowfield loads, builds and re
   const flowfield_spec& f = std::get<slender_body_spec>(spec.aero).flowfield;
   REQUIRE(f.model == flowfield_kind::full_potential);
   REQUIRE(f.full_potential);
-  CHECK(f.full_potential->spacing == test::full_or_coarse(0.5, 1.0));
+  CHECK(f.full_potential->spacing == 0.5 /* the Release value: 1 m leaves fewer than 4 cells in z */);
   // The written spec reads back to the same spec (the keys are listed like "panel"'s).
   const json written = to_json(spec);
   CHECK(parse_case(written, ".", "again") == spec);
@@ -201,7 +201,7 @@ TEST_CASE("Hostile full-potential settings are refused before any work, naming t
   {
     // A duplicate key (the reader's own check).
     const std::string text = to_json(parsed(fp_case())).dump();
-    const std::string key = "\"spacing\":" + json(test::full_or_coarse(0.5, 1.0)).dump();
+    const std::string key = "\"spacing\":" + json(0.5 /* the Release value: 1 m leaves fewer than 4 cells in z */).dump();
     std::string twice = text;
     const std::size_t at = twice.find("\"full_potential\":{");
     REQUIRE(at != std::string::npos);
