@@ -66,8 +66,8 @@ outp="$here/out/generic_store_release_m06_panel"
 # script says so and goes on.
 # fp_release CASE OUT LINEAR_OUT MACH_TEXT: the full-potential release and its overlay on the linear one.
 fp_release() {
-  local case="$1" outdir="$2" linear="$3" mach="$4"
-  if timeout "${STORESEP_FP_TIMEOUT:-1800}" "$build/examples/storesep_run" "$case" --out "$outdir"; then
+  local case_path="$1" outdir="$2" linear="$3" mach="$4"
+  if timeout "${STORESEP_FP_TIMEOUT:-1800}" "$build/examples/storesep_run" "$case_path" --out "$outdir"; then
     "$here/scripts/plot.sh" "$outdir"
     gnuplot -e "files='$linear/trajectory.csv $outdir/trajectory.csv'; labels='lattice(linear) full-potential'; \
 out='$outdir/fp_overlay.png'; len='$len'; title='generic store release at M $mach: linear (vortex lattice) and full-potential flowfields'" \
