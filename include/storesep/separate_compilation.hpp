@@ -43,6 +43,7 @@
 #include "storesep/aero/full_potential/impl/volume_source_field.ipp"
 #include "storesep/aero/full_potential/impl/band_field.ipp"
 #include "storesep/aero/full_potential/impl/field_panel_solver.ipp"
+#include "storesep/aero/full_potential/impl/full_potential_aero.ipp"  // src/aero_full_potential_full_potential_aero.cpp
 #include "storesep/geometry/impl/airfoil_section.ipp"
 #include "storesep/geometry/impl/body_of_revolution.ipp"
 #include "storesep/geometry/impl/carriage_clearance.ipp"

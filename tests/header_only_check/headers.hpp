@@ -54,6 +54,7 @@
 #include "storesep/aero/full_potential/field_panel_flowfield.hpp"
 #include "storesep/aero/full_potential/band_field.hpp"
 #include "storesep/aero/full_potential/field_panel_solver.hpp"
+#include "storesep/aero/full_potential/full_potential_aero.hpp"
 // io (compiled-io); not io/case_file/registry.hpp: in the header-only form it instantiates all
 // 47 integrator x controller simulators in each translation unit.
 #include "storesep/io/case_file/build.hpp"

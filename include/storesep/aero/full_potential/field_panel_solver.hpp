@@ -57,6 +57,17 @@
 /// the fluid restores most of the layer. Deeper band cells keep G = 0, and the flow inside the
 /// band is the panels' (linear PG plus u_vol).
 ///
+/// The panel side (`coupled_panels`): a `panel_method` of one mesh (`method_panels`: the form
+/// above, results bit-identical to it) or an `aircraft_store_system` at a store pose
+/// (`store_system_panels`, moving_store.hpp: the aircraft and store blocks factorised once, the
+/// cross blocks per pose; the store's loads model full_potential_aero.hpp). The box
+/// (`field_panel_box`: the grid and the volume integral with its FFT kernel) depends only on the
+/// box and the Mach number: built once, shared (shared_ptr<const>) by every solver on it; the
+/// band (the surfaces' classification of the cells) depends on the pose and is built by each
+/// solver. The box stays fixed in the aircraft frame (report 000's configuration-independent
+/// grid). Warm start: `solve(initial_source)` starts the loop from a given G instead of 0 (its
+/// cell potential computed first); everything else is the loop above.
+///
 /// Not built: symmetry planes (the volume integral has no mirror: refused), an unsteady store
 /// (stage 3), the field as an AircraftFlowfield (the products are here for it).
 ///
@@ -87,6 +98,7 @@
 #include "storesep/aero/full_potential/box_grid.hpp"
 #include "storesep/aero/full_potential/full_potential_flowfield.hpp"
 #include "storesep/aero/full_potential/volume_integral.hpp"
+#include "storesep/aero/panel/moving_store.hpp"
 #include "storesep/aero/panel/panel_method.hpp"
 #include "storesep/core/config.hpp"
 
@@ -149,16 +161,110 @@ struct field_panel_result {
   field_panel_diagnostics diagnostics;
 };
 
+/// The panel side of the coupled loop (the file comment): the configuration's panels in A axes,
+/// solved with an external velocity at their centroids. Called a few times per outer iteration.
+class coupled_panels {
+ public:
+  virtual ~coupled_panels() = default;
+  /// Every panel, in the solution's order (A axes, physical).
+  virtual const panel::surface_mesh& mesh() const = 0;
+  /// Physical panel geometry (A axes) in the same order.
+  virtual const std::vector<panel::panel_geometry>& physical_panels() const = 0;
+  virtual double mach() const = 0;
+  /// The wake strips' length along −x_A [m] (the band's wake surfaces).
+  virtual double wake_length() const = 0;
+  /// The tangency of the sum: panel_method::solve(onset, u_vol)'s formulas.
+  virtual panel::panel_solution solve(const panel::onset_flow& onset, const Eigen::Matrix3Xd& u_vol_A) const = 0;
+  /// φ_panels [m²/s] of a solution at points of A (physical).
+  virtual void perturbation_potentials(const panel::panel_solution& s, const Eigen::Matrix3Xd& points_A,
+                                       Eigen::VectorXd& out) const = 0;
+};
+
+/// A panel_method of one mesh (kept by reference: it must outlive the adapter).
+class method_panels final : public coupled_panels {
+ public:
+  explicit method_panels(const panel::panel_method& method) : method_(method) {}
+  const panel::surface_mesh& mesh() const override { return method_.mesh(); }
+  const std::vector<panel::panel_geometry>& physical_panels() const override { return method_.physical_panels(); }
+  double mach() const override { return method_.mach(); }
+  STORESEP_DECL double wake_length() const override;
+  panel::panel_solution solve(const panel::onset_flow& onset, const Eigen::Matrix3Xd& u_vol_A) const override {
+    return method_.solve(onset, u_vol_A);
+  }
+  void perturbation_potentials(const panel::panel_solution& s, const Eigen::Matrix3Xd& points_A,
+                               Eigen::VectorXd& out) const override {
+    method_.perturbation_potentials(s, points_A, out);
+  }
+  const panel::panel_method& method() const { return method_; }
+
+ private:
+  const panel::panel_method& method_;
+};
+
+/// An aircraft_store_system at one store pose, its pose's blocks in the caller's workspace (one
+/// trajectory's; the system and the workspace must outlive the adapter). `last_report()`: the
+/// last solve's GMRES figures.
+class store_system_panels final : public coupled_panels {
+ public:
+  STORESEP_DECL store_system_panels(const panel::aircraft_store_system& system, const panel::store_pose& pose,
+                                    panel::aircraft_store_system::workspace& scratch);
+  const panel::surface_mesh& mesh() const override { return mesh_; }
+  const std::vector<panel::panel_geometry>& physical_panels() const override { return physical_; }
+  double mach() const override { return system_.mach(); }
+  double wake_length() const override { return system_.wake_length(); }
+  STORESEP_DECL panel::panel_solution solve(const panel::onset_flow& onset, const Eigen::Matrix3Xd& u_vol_A) const override;
+  STORESEP_DECL void perturbation_potentials(const panel::panel_solution& s, const Eigen::Matrix3Xd& points_A,
+                                             Eigen::VectorXd& out) const override;
+  const panel::store_pose& pose() const { return pose_; }
+  const panel::moving_store_report& last_report() const { return report_; }
+
+ private:
+  const panel::aircraft_store_system& system_;
+  panel::store_pose pose_;
+  panel::aircraft_store_system::workspace& scratch_;
+  panel::surface_mesh mesh_;
+  std::vector<panel::panel_geometry> physical_;
+  mutable panel::moving_store_report report_;
+};
+
+/// What depends on the box alone: the grid and the volume integral (its FFT kernel). Immutable,
+/// shared by every solver on the box (thread-safe: each solve has its own workspaces).
+class field_panel_box {
+ public:
+  /// Validates the grid (stretch_mach = `mach`, no symmetry plane) and builds the volume
+  /// integral on the stretched cells (the file comment, "Frames and units").
+  STORESEP_DECL field_panel_box(const box_grid_settings& grid, double mach, const volume_integral_options& volume = {});
+  const box_grid& grid() const { return grid_; }
+  const volume_integral& volume() const { return *volume_; }
+  double mach() const { return mach_; }
+  double beta() const { return beta_; }
+
+ private:
+  box_grid grid_;
+  double mach_ = 0.0, beta_ = 1.0;
+  std::unique_ptr<const volume_integral> volume_;
+};
+
 class field_panel_solver {
  public:
   /// `method` must outlive the solver (a reference is kept). Validates the settings, the
   /// placement, the grid (stretch_mach = the method's Mach, no symmetry plane), then classifies
-  /// the band and builds the volume integral.
+  /// the band and builds the volume integral (its own box, with `settings.volume`).
   STORESEP_DECL field_panel_solver(const panel::panel_method& method, const solver_placement& placement,
                                    const box_grid_settings& grid, const field_panel_settings& settings);
+  /// Any panel side on a shared box: `panels` must outlive the solver; the box's Mach is the
+  /// panels' (`settings.volume` is unused: the box's integral is built). Classifies the band
+  /// for the panels' surfaces.
+  STORESEP_DECL field_panel_solver(const coupled_panels& panels, const solver_placement& placement,
+                                   std::shared_ptr<const field_panel_box> box, const field_panel_settings& settings);
 
   /// The coupled loop from G = 0 (the file comment).
   STORESEP_DECL field_panel_result solve();
+  /// The loop from the source `initial_source` (one value per box cell [1/m]; the warm start).
+  STORESEP_DECL field_panel_result solve(const Eigen::VectorXd& initial_source);
+  /// The loop for `onset` (its freestream must be the field's, airspeed × the placement's x_S;
+  /// the store's velocity and rate may be set), from `initial_source` (null: G = 0).
+  STORESEP_DECL field_panel_result solve(const panel::onset_flow& onset, const Eigen::VectorXd* initial_source);
 
   /// Φ = x_S + φ_panels/V∞ + φ_vol at points of S inside the box (the Dirichlet formula), for a
   /// panel solution and a source G with its cell potential.
@@ -174,22 +280,25 @@ class field_panel_solver {
                                        Eigen::Matrix3Xd& out_A) const;
 
   const band_field& band() const { return *band_; }
-  const volume_integral& volume() const { return *volume_; }
-  const box_grid& grid() const { return grid_; }
+  const volume_integral& volume() const { return box_->volume(); }
+  const box_grid& grid() const { return box_->grid(); }
+  const coupled_panels& panels() const { return *panels_; }
   const solver_placement& placement() const { return placement_; }
   const field_panel_settings& settings() const { return s_; }
   /// The surface triangles given to the band (S, physical).
   const std::vector<band_field::triangle>& surfaces_S() const { return surfaces_; }
 
  private:
-  const panel::panel_method& method_;
+  /// The band, its Dirichlet cells' neighbour lists (after the settings and the box are set).
+  STORESEP_DECL void classify();
+  std::unique_ptr<const coupled_panels> own_panels_;  ///< the panel_method form's adapter
+  const coupled_panels* panels_ = nullptr;
   solver_placement placement_;
   field_panel_settings s_;
-  box_grid grid_;
+  std::shared_ptr<const field_panel_box> box_;
   double beta_ = 1.0;
   std::vector<band_field::triangle> surfaces_;
   std::unique_ptr<band_field> band_;
-  std::unique_ptr<volume_integral> volume_;
   /// Per Dirichlet cell: the cell, then its unknown face neighbours (fill_band_sources).
   std::vector<std::vector<int>> band_neighbours_;
 };

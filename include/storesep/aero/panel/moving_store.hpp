@@ -49,6 +49,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -97,6 +98,11 @@ class aircraft_store_system {
   /// trajectory's (one thread at a time); empty until the first solve, which sizes it.
   struct workspace {
     Eigen::MatrixXd L_as, S_as, L_sa, S_sa, L_ss, S_ss;
+    /// The system and pose the blocks were filled for: a solve at the same pose of the same
+    /// system reuses them (the coupled field loop solves one pose a few times; the fill is
+    /// deterministic, so the bits are those of a fresh fill). 0: none.
+    std::uint64_t filled_by = 0;
+    store_pose filled_pose;
   };
 
   /// The combined solution at `pose` for `onset` (its store_cg_A should be pose.cg_A): panels
@@ -106,6 +112,14 @@ class aircraft_store_system {
                                      moving_store_report* report = nullptr) const;
   /// The same with a workspace of its own (allocated per call).
   STORESEP_DECL panel_solution solve(const store_pose& pose, const onset_flow& onset,
+                                     moving_store_report* report = nullptr) const;
+  /// The same with an external air velocity per panel centroid added to the onset (3 × all
+  /// panels, merged order, physical A axes [m/s]): the tangency of the sum, exactly as
+  /// panel_method::solve(onset, added_velocity_A) (panel_method.hpp, "External velocity"; the same
+  /// detail/solution.hpp formulas with the set's columns). An all-zero `added_velocity_A` gives
+  /// the bits of solve(pose, onset, scratch).
+  STORESEP_DECL panel_solution solve(const store_pose& pose, const onset_flow& onset,
+                                     const Eigen::Matrix3Xd& added_velocity_A, workspace& scratch,
                                      moving_store_report* report = nullptr) const;
 
   /// The configuration at `pose`: the aircraft's mesh with the store's appended (A axes).
@@ -117,6 +131,15 @@ class aircraft_store_system {
   /// direct sum.
   STORESEP_DECL void perturbation_velocities(const store_pose& pose, const panel_solution& s,
                                              const Eigen::Matrix3Xd& points_A, Eigen::Matrix3Xd& out_A) const;
+
+  /// Perturbation potential φ [m²/s] of a combined solution at `pose` at the points (physical,
+  /// A axes) by the direct sum over both sets' panels and wake strips (panel_method's
+  /// perturbation_potentials for the merged mesh: aircraft panels, store panels, then the wakes).
+  STORESEP_DECL void perturbation_potentials(const store_pose& pose, const panel_solution& s,
+                                             const Eigen::Matrix3Xd& points_A, Eigen::VectorXd& out) const;
+  /// Physical panel geometry (A axes) of the configuration at `pose`: the aircraft's panels,
+  /// then the placed store's (the order of `merged_mesh(pose)`).
+  STORESEP_DECL std::vector<panel_geometry> physical_panels(const store_pose& pose) const;
 
   STORESEP_DECL const surface_mesh& aircraft_mesh() const;
   STORESEP_DECL const surface_mesh& store_mesh() const;
@@ -132,6 +155,8 @@ class aircraft_store_system {
   struct blocks;  // impl/moving_store.ipp
 
  private:
+  STORESEP_DECL panel_solution solve_with(const store_pose& pose, const onset_flow& onset, const Eigen::Matrix3Xd* added,
+                                          workspace& scratch, moving_store_report* report) const;
   std::shared_ptr<const blocks> sys_;
 };
 

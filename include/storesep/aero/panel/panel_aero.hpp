@@ -67,6 +67,7 @@
 
 #include "storesep/aero/concepts.hpp"
 #include "storesep/aero/flowfield/aircraft_axes.hpp"
+#include "storesep/aero/panel/detail/store_loads.hpp"
 #include "storesep/aero/panel/moving_store.hpp"
 #include "storesep/aero/panel/panel_flowfield.hpp"
 #include "storesep/aero/slender_body_aero.hpp"
@@ -145,21 +146,7 @@ class panel_aero {
     for (const component& c : s.components)
       if (c.role == component_role::fin && (c.type == surface_type::closed || c.host < 0)) free_root_fins_ = true;
     store_panels_ = static_cast<Eigen::Index>(s.panel_count());
-    area_normal_B_.resize(3, store_panels_);
-    centroid_B_.resize(3, store_panels_);
-    for (const component& c : s.components) {
-      // pressure_loads.hpp: −Cp A n on a closed panel (n into the fluid), +ΔCp A n on a thin sheet
-      const double side = c.type == surface_type::thin ? 1.0 : -1.0;
-      for (int i = c.first_panel; i < c.first_panel + c.panel_count; ++i) {
-        const auto& v = s.panels[static_cast<std::size_t>(i)];
-        const int corners = v[3] < 0 ? 3 : 4;
-        Eigen::Vector3d x[4];
-        for (int k = 0; k < corners; ++k) x[k] = s.vertices[static_cast<std::size_t>(v[static_cast<std::size_t>(k)])];
-        const panel_geometry p = panel_geometry::from_corners(x, corners);  // as pressure_loads.hpp
-        area_normal_B_.col(i) = side * p.area * p.normal;
-        centroid_B_.col(i) = p.centroid;
-      }
-    }
+    loads_ = std::make_shared<const detail::store_panel_geometry>(s);
   }
 
   reference_geometry<double> reference() const { return {reference_area_, reference_length_}; }
@@ -205,32 +192,12 @@ class panel_aero {
 
   /// The aerodynamic wrench about the CG in body axes [N, N m].
   body_wrench<double> wrench(const load_query<double>& q, workspace& ws) const {
-    body_wrench<double> out;
-    if (!(q.airflow.airspeed > 0.0) || !(q.flight.airspeed > 0.0)) return out;
-    const double alpha = q.flight.angle_of_attack, beta = q.flight.sideslip;
-    const Eigen::Matrix3d C_AW = aircraft_from_flight_path(alpha, beta);
-    const Eigen::Matrix3d R_AB = C_AW * q.state.q_WB.toRotationMatrix();
-    const store_pose pose{R_AB, Eigen::Vector3d(carriage_.cg_A + C_AW * q.state.p_WB_W)};
-    onset_flow onset;
-    onset.freestream_A = freestream_in_aircraft_axes(q.flight.airspeed, alpha, beta);
-    onset.store_velocity_A = C_AW * q.state.v_WB_W;
-    onset.store_rate_A = R_AB * q.state.w_WB_B;
-    onset.store_cg_A = pose.cg_A;
-    const panel_solution s = system_->solve(pose, onset, ws.system);
+    if (!(q.airflow.airspeed > 0.0) || !(q.flight.airspeed > 0.0)) return {};
+    const detail::store_query_frame f = detail::query_frame(carriage_, q);  // steps 1–2
+    const panel_solution s = system_->solve(f.pose, f.onset, ws.system);
     store_pressure(s, ws.cp);
-
-    const double q_inf = q.flight.dynamic_pressure();
-    Eigen::Vector3d F = Eigen::Vector3d::Zero(), M = Eigen::Vector3d::Zero();
-    for (Eigen::Index i = 0; i < store_panels_; ++i) {
-      const Eigen::Vector3d f = q_inf * ws.cp[i] * area_normal_B_.col(i);
-      F += f;
-      M += centroid_B_.col(i).cross(f);
-    }
-    // 5. the axial force is CA's (the store axis runs through the CG: mesh_store's origin).
-    F.x() = -q.airflow.q_bar * reference_area_ * CA_;
-    out.force_B = F;
-    out.moment_B = M;
-    return out;
+    // 4–5. the axial force is CA's (the store axis runs through the CG: mesh_store's origin).
+    return loads_->wrench(ws.cp, q.flight.dynamic_pressure(), q.airflow.q_bar, reference_area_, CA_);
   }
   body_wrench<double> wrench(const load_query<double>& q) const {
     workspace ws = make_workspace();
@@ -299,7 +266,7 @@ class panel_aero {
   double reference_area_ = 1, reference_length_ = 1;
   std::shared_ptr<const aircraft_store_system> system_;
   Eigen::Index store_panels_ = 0;
-  Eigen::Matrix3Xd area_normal_B_, centroid_B_;  ///< ∓A_i n_i and c_i of the store's panels, B about the CG
+  std::shared_ptr<const detail::store_panel_geometry> loads_;  ///< ∓A_i n_i and c_i of the store's panels, B about the CG
 };
 
 static_assert(AeroModel<panel_aero, double>);

@@ -46,8 +46,8 @@ using clock = std::chrono::steady_clock;
 double seconds_since(clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); }
 
 /// The panels and the wake strips (A axes) as triangles in S.
-std::vector<band_field::triangle> surface_triangles(const panel::panel_method& method, const solver_placement& p) {
-  const panel::surface_mesh& m = method.mesh();
+std::vector<band_field::triangle> surface_triangles(const coupled_panels& panels, const solver_placement& p) {
+  const panel::surface_mesh& m = panels.mesh();
   auto to_S = [&](const Eigen::Vector3d& x_A) -> Eigen::Vector3d { return p.axes_A.transpose() * (x_A - p.origin_A); };
   std::vector<band_field::triangle> t;
   auto quad = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
@@ -62,7 +62,7 @@ std::vector<band_field::triangle> surface_triangles(const panel::panel_method& m
     else quad(a, b, c, m.vertices[static_cast<std::size_t>(q[3])]);
   }
   // panel_method's wake strips (panel/impl/assembly.ipp, make_influence_set): along −x_A, length L
-  const double L = method.options().wake_length > 0.0 ? method.options().wake_length : panel::detail::default_wake_length(m);
+  const double L = panels.wake_length();
   const Eigen::Vector3d aft(-L, 0.0, 0.0);
   for (const panel::component& c : m.components)
     for (const panel::trailing_edge_segment& te : c.trailing_edge) {
@@ -74,10 +74,10 @@ std::vector<band_field::triangle> surface_triangles(const panel::panel_method& m
 }
 
 /// C_F, C_M (A axes) of a solution's Cp.
-std::array<double, 6> load_coefficients(const panel::panel_method& method, const panel::panel_solution& s,
+std::array<double, 6> load_coefficients(const coupled_panels& panels, const panel::panel_solution& s,
                                         const field_panel_settings& o) {
   const panel::pressure_loads l =
-      panel::integrate_pressure(method.mesh(), s.pressure_coefficient, 1.0, o.moment_reference_A, o.store_only);
+      panel::integrate_pressure(panels.mesh(), s.pressure_coefficient, 1.0, o.moment_reference_A, o.store_only);
   std::array<double, 6> c{};
   for (int k = 0; k < 3; ++k) {
     c[static_cast<std::size_t>(k)] = l.force_A[k] / o.reference_area;
@@ -88,12 +88,54 @@ std::array<double, 6> load_coefficients(const panel::panel_method& method, const
 }  // namespace
 }  // namespace detail
 
-STORESEP_DECL field_panel_solver::field_panel_solver(const panel::panel_method& method, const solver_placement& placement,
-                                                     const box_grid_settings& grid, const field_panel_settings& settings)
-    : method_(method), placement_(placement), s_(settings), grid_([&] {
+STORESEP_DECL double method_panels::wake_length() const {
+  // panel_method's wake strips (panel/impl/assembly.ipp, make_influence_set)
+  return method_.options().wake_length > 0.0 ? method_.options().wake_length
+                                             : panel::detail::default_wake_length(method_.mesh());
+}
+
+STORESEP_DECL store_system_panels::store_system_panels(const panel::aircraft_store_system& system,
+                                                       const panel::store_pose& pose,
+                                                       panel::aircraft_store_system::workspace& scratch)
+    : system_(system), pose_(pose), scratch_(scratch), mesh_(system.merged_mesh(pose)),
+      physical_(system.physical_panels(pose)) {}
+
+STORESEP_DECL panel::panel_solution store_system_panels::solve(const panel::onset_flow& onset,
+                                                               const Eigen::Matrix3Xd& u_vol_A) const {
+  return system_.solve(pose_, onset, u_vol_A, scratch_, &report_);
+}
+
+STORESEP_DECL void store_system_panels::perturbation_potentials(const panel::panel_solution& s,
+                                                                const Eigen::Matrix3Xd& points_A,
+                                                                Eigen::VectorXd& out) const {
+  system_.perturbation_potentials(pose_, s, points_A, out);
+}
+
+STORESEP_DECL field_panel_box::field_panel_box(const box_grid_settings& grid, double mach,
+                                               const volume_integral_options& volume)
+    : grid_([&] {
         grid.validate("field_panel.grid");
         return grid;
-      }()) {
+      }()),
+      mach_(mach) {
+  require(grid.stretch_mach == mach, "field_panel.grid.stretch_mach", grid.stretch_mach,
+          "the panel method's Mach number " + storesep::detail::to_text(mach) +
+              " (the volume integral's kernel is Laplace's in the flow's stretched coordinates)");
+  require(!grid.symmetry_y && !grid.symmetry_z, "field_panel.grid.symmetry_y", grid.symmetry_y || grid.symmetry_z,
+          "no symmetry plane (the volume integral has no mirror image)");
+  beta_ = grid_.stretch();
+  cartesian_box box;
+  box.cells = {grid_.count(0), grid_.count(1), grid_.count(2)};
+  box.spacing = Eigen::Vector3d(grid_.spacing().x() / beta_, grid_.spacing().y(), grid_.spacing().z());
+  box.origin = Eigen::Vector3d(grid_.lower().x() / beta_, grid_.lower().y(), grid_.lower().z());
+  volume_ = std::make_unique<const volume_integral>(box, volume);
+}
+
+STORESEP_DECL field_panel_solver::field_panel_solver(const panel::panel_method& method, const solver_placement& placement,
+                                                     const box_grid_settings& grid, const field_panel_settings& settings)
+    : own_panels_(std::make_unique<const method_panels>(method)), placement_(placement), s_(settings) {
+  panels_ = own_panels_.get();
+  grid.validate("field_panel.grid");
   settings.validate("field_panel");
   placement.validate("field_panel.placement");
   require(grid.stretch_mach == method.mach(), "field_panel.grid.stretch_mach", grid.stretch_mach,
@@ -103,24 +145,41 @@ STORESEP_DECL field_panel_solver::field_panel_solver(const panel::panel_method& 
           "no symmetry plane (the volume integral has no mirror image)");
   s_.band.mach = method.mach();
   s_.band.validate("field_panel.band");
-  beta_ = grid_.stretch();
-  surfaces_ = detail::surface_triangles(method, placement_);
-  band_ = std::make_unique<band_field>(grid_, surfaces_, s_.band);
-  cartesian_box box;
-  box.cells = {grid_.count(0), grid_.count(1), grid_.count(2)};
-  box.spacing = Eigen::Vector3d(grid_.spacing().x() / beta_, grid_.spacing().y(), grid_.spacing().z());
-  box.origin = Eigen::Vector3d(grid_.lower().x() / beta_, grid_.lower().y(), grid_.lower().z());
-  volume_ = std::make_unique<volume_integral>(box, s_.volume);
-  for (int c = 0; c < grid_.cell_count(); ++c) {
+  box_ = std::make_shared<const field_panel_box>(grid, method.mach(), s_.volume);
+  classify();
+}
+
+STORESEP_DECL field_panel_solver::field_panel_solver(const coupled_panels& panels, const solver_placement& placement,
+                                                     std::shared_ptr<const field_panel_box> box,
+                                                     const field_panel_settings& settings)
+    : panels_(&panels), placement_(placement), s_(settings), box_(std::move(box)) {
+  require(box_ != nullptr, "field_panel.grid", "none", "a field box");
+  settings.validate("field_panel");
+  placement.validate("field_panel.placement");
+  require(box_->mach() == panels.mach(), "field_panel.grid.stretch_mach", box_->mach(),
+          "the panel method's Mach number " + storesep::detail::to_text(panels.mach()) +
+              " (the volume integral's kernel is Laplace's in the flow's stretched coordinates)");
+  s_.band.mach = panels.mach();
+  s_.band.validate("field_panel.band");
+  s_.volume = box_->volume().options();
+  classify();
+}
+
+STORESEP_DECL void field_panel_solver::classify() {
+  const box_grid& grid = box_->grid();
+  beta_ = box_->beta();
+  surfaces_ = detail::surface_triangles(*panels_, placement_);
+  band_ = std::make_unique<band_field>(grid, surfaces_, s_.band);
+  for (int c = 0; c < grid.cell_count(); ++c) {
     if (band_->kind(c) != band_cell_kind::dirichlet) continue;
-    const auto ijk = grid_.ijk(c);
+    const auto ijk = grid.ijk(c);
     std::vector<int> list{c};
     for (int d = 0; d < 3; ++d)
       for (int step : {-1, 1}) {
         std::array<int, 3> q = ijk;
         q[static_cast<std::size_t>(d)] += step;
-        if (!grid_.inside(q[0], q[1], q[2])) continue;
-        const int nb = grid_.index(q[0], q[1], q[2]);
+        if (!grid.inside(q[0], q[1], q[2])) continue;
+        const int nb = grid.index(q[0], q[1], q[2]);
         if (band_->kind(nb) == band_cell_kind::unknown) list.push_back(nb);
       }
     if (list.size() > 1) band_neighbours_.push_back(std::move(list));
@@ -133,7 +192,7 @@ STORESEP_DECL void field_panel_solver::volume_velocities_S(const Eigen::Matrix3X
   const Eigen::Index n = points_S.cols();
   out_S.setZero(3, n);
   if (source.size() == 0 || source.cwiseAbs().maxCoeff() == 0.0) return;  // G = 0: u_vol = 0 exactly
-  const cartesian_box& box = volume_->box();
+  const cartesian_box& box = box_->volume().box();
   // potential_at within the centres of the outer cells; the direct sum beyond (the outer half
   // cell, where potential_at's stencil is one-sided, and outside the box)
   const Eigen::Vector3d lo = box.origin + 0.5 * box.spacing,
@@ -154,7 +213,7 @@ STORESEP_DECL void field_panel_solver::volume_velocities_S(const Eigen::Matrix3X
   Eigen::Matrix3Xd grad_xi(3, n);
   const std::span<const double> g(source.data(), static_cast<std::size_t>(source.size()));
   const std::span<const double> phi(volume_potential.data(), static_cast<std::size_t>(volume_potential.size()));
-  const std::vector<point_potential> pp = volume_->potentials_at(inside_points, g, phi, s_.threads);
+  const std::vector<point_potential> pp = box_->volume().potentials_at(inside_points, g, phi, s_.threads);
   for (std::size_t k = 0; k < pp.size(); ++k) grad_xi.col(inside_index[k]) = pp[k].gradient;
   if (!outside_points.empty()) {
     // Direct sum over the source cells: closed form near, point source (a cube's quadrupole is 0) beyond.
@@ -188,7 +247,7 @@ STORESEP_DECL void field_panel_solver::volume_velocities_S(const Eigen::Matrix3X
 STORESEP_DECL void field_panel_solver::volume_velocities(const Eigen::VectorXd& source,
                                                          const Eigen::VectorXd& volume_potential,
                                                          Eigen::Matrix3Xd& out_A) const {
-  const std::vector<panel::panel_geometry>& panels = method_.physical_panels();
+  const std::vector<panel::panel_geometry>& panels = panels_->physical_panels();
   Eigen::Matrix3Xd points_S(3, static_cast<Eigen::Index>(panels.size())), u_S;
   for (std::size_t j = 0; j < panels.size(); ++j)
     points_S.col(static_cast<Eigen::Index>(j)) = placement_.axes_A.transpose() * (panels[j].centroid - placement_.origin_A);
@@ -200,13 +259,13 @@ STORESEP_DECL void field_panel_solver::total_potentials(const panel::panel_solut
                                                         const Eigen::VectorXd& volume_potential,
                                                         const Eigen::Matrix3Xd& points_S, Eigen::VectorXd& out) const {
   const Eigen::Matrix3Xd points_A = (placement_.axes_A * points_S).colwise() + placement_.origin_A;
-  method_.perturbation_potentials(s, points_A, out);
+  panels_->perturbation_potentials(s, points_A, out);
   out = points_S.row(0).transpose() + out / s_.airspeed;
   if (source.size() == 0 || source.cwiseAbs().maxCoeff() == 0.0) return;
   // A cell centre takes the convolution's own value; the centre of a box face the cubic
   // extrapolation (15 φ₀ − 10 φ₁ + 3 φ₂)/8 from the three cells inside along its normal (φ_vol
   // is smooth there, its sources inside the box); other points volume_integral::potential_at.
-  const cartesian_box& box = volume_->box();
+  const cartesian_box& box = box_->volume().box();
   std::vector<Eigen::Vector3d> xi;
   std::vector<Eigen::Index> general;
   for (Eigen::Index k = 0; k < points_S.cols(); ++k) {
@@ -242,21 +301,48 @@ STORESEP_DECL void field_panel_solver::total_potentials(const panel::panel_solut
   }
   if (xi.empty()) return;
   const std::vector<point_potential> pp =
-      volume_->potentials_at(xi, std::span<const double>(source.data(), static_cast<std::size_t>(source.size())),
+      box_->volume().potentials_at(xi, std::span<const double>(source.data(), static_cast<std::size_t>(source.size())),
                              std::span<const double>(volume_potential.data(), static_cast<std::size_t>(volume_potential.size())),
                              s_.threads);
   for (std::size_t m = 0; m < general.size(); ++m) out[general[m]] += pp[m].value;
 }
 
 STORESEP_DECL field_panel_result field_panel_solver::solve() {
-  using detail::clock;
-  const Eigen::Index cells = grid_.cell_count();
-  field_panel_result r;
-  field_panel_diagnostics& d = r.diagnostics;
   panel::onset_flow onset;
   onset.freestream_A = s_.airspeed * placement_.axes_A.col(0);
+  return solve(onset, nullptr);
+}
+
+STORESEP_DECL field_panel_result field_panel_solver::solve(const Eigen::VectorXd& initial_source) {
+  panel::onset_flow onset;
+  onset.freestream_A = s_.airspeed * placement_.axes_A.col(0);
+  return solve(onset, &initial_source);
+}
+
+STORESEP_DECL field_panel_result field_panel_solver::solve(const panel::onset_flow& onset,
+                                                           const Eigen::VectorXd* initial_source) {
+  using detail::clock;
+  const volume_integral& volume = box_->volume();
+  const Eigen::Index cells = box_->grid().cell_count();
+  const Eigen::Vector3d u_inf = s_.airspeed * placement_.axes_A.col(0);
+  require((onset.freestream_A - u_inf).norm() <= 1e-9 * s_.airspeed, "onset.freestream_A",
+          onset.freestream_A.transpose(),
+          "the field's freestream, airspeed x the placement's x_S axis (" + storesep::detail::to_text(u_inf.transpose()) +
+              " m/s)");
+  if (initial_source)
+    require(initial_source->size() == cells && initial_source->allFinite(), "initial_source", initial_source->size(),
+            "one finite source value per box cell (" + std::to_string(cells) + ")");
+  field_panel_result r;
+  field_panel_diagnostics& d = r.diagnostics;
   Eigen::VectorXd G = Eigen::VectorXd::Zero(cells), phi_vol = Eigen::VectorXd::Zero(cells), g_nl, dirichlet;
-  volume_integral_workspace workspace(*volume_, s_.threads);
+  volume_integral_workspace workspace(volume, s_.threads);
+  if (initial_source && initial_source->cwiseAbs().maxCoeff() > 0.0) {  // the warm start: G and its φ_vol
+    G = *initial_source;
+    const auto t0 = clock::now();
+    volume.compute_cell_potential(std::span<const double>(G.data(), static_cast<std::size_t>(cells)),
+                                  std::span<double>(phi_vol.data(), static_cast<std::size_t>(cells)), workspace);
+    d.volume_seconds += detail::seconds_since(t0);
+  }
   double smallest_change = std::numeric_limits<double>::infinity();
   Eigen::VectorXd previous_mu;
   std::array<double, 6> previous_loads{};
@@ -267,9 +353,9 @@ STORESEP_DECL field_panel_result field_panel_solver::solve() {
     volume_velocities(G, phi_vol, r.added_velocity_A);
     d.volume_seconds += detail::seconds_since(t0);
     t0 = clock::now();
-    r.panels = method_.solve(onset, r.added_velocity_A);
+    r.panels = panels_->solve(onset, r.added_velocity_A);
     d.panel_seconds += detail::seconds_since(t0);
-    h.loads = detail::load_coefficients(method_, r.panels, s_);
+    h.loads = detail::load_coefficients(*panels_, r.panels, s_);
     r.loads = h.loads;
     r.source = G;
     r.volume_potential = phi_vol;
@@ -338,7 +424,7 @@ STORESEP_DECL field_panel_result field_panel_solver::solve() {
     }
     G += s_.relaxation * (g_nl - G);
     t0 = clock::now();
-    volume_->compute_cell_potential(std::span<const double>(G.data(), static_cast<std::size_t>(cells)),
+    volume.compute_cell_potential(std::span<const double>(G.data(), static_cast<std::size_t>(cells)),
                                     std::span<double>(phi_vol.data(), static_cast<std::size_t>(cells)), workspace);
     d.volume_seconds += detail::seconds_since(t0);
   }

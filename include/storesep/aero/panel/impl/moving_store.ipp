@@ -9,7 +9,9 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 #include "storesep/aero/aircraft/compressibility.hpp"
@@ -104,9 +106,38 @@ inline Eigen::Vector3d stretched_velocity(const posed_set& a, const posed_set& s
   return q;
 }
 
+/// Stretched-frame perturbation potential of both sets at a stretched point (the order of
+/// stretched_velocity; panel_method.ipp's stretched_potential per set).
+inline double stretched_potential(const posed_set& a, const posed_set& s, const panel_solution& sol,
+                                  const Eigen::Vector3d& x, double f) {
+  double phi = 0.0;
+  const Eigen::Index na = a.size();
+  auto panels = [&](const posed_set& p, Eigen::Index offset) {
+    for (std::size_t j = 0; j < p.set.size(); ++j) {
+      const potential_influence v = potential_at(p.set.stretched[j], x, f);
+      const Eigen::Index k = offset + static_cast<Eigen::Index>(j);
+      phi += sol.doublet[k] * v.doublet;
+      if (!p.set.thin[j]) phi += sol.source[k] * v.source;
+    }
+  };
+  panels(a, 0);
+  panels(s, na);
+  const Eigen::Index nwa = static_cast<Eigen::Index>(a.set.wakes.size());
+  for (std::size_t w = 0; w < a.set.wakes.size(); ++w)
+    phi += sol.wake_doublet[static_cast<Eigen::Index>(w)] * potential_at(a.set.wakes[w].geometry, x, f).doublet;
+  for (std::size_t w = 0; w < s.set.wakes.size(); ++w)
+    phi += sol.wake_doublet[nwa + static_cast<Eigen::Index>(w)] * potential_at(s.set.wakes[w].geometry, x, f).doublet;
+  return phi;
+}
+
 }  // namespace detail
 
 struct aircraft_store_system::blocks {
+  /// A serial number per system (the workspace's `filled_by`), never 0.
+  std::uint64_t id = [] {
+    static std::atomic<std::uint64_t> next{0};
+    return ++next;
+  }();
   surface_mesh aircraft, store;
   double mach = 0.0;
   aircraft::gothert_frame frame;
@@ -187,6 +218,23 @@ STORESEP_DECL panel_solution aircraft_store_system::solve(const store_pose& pose
 
 STORESEP_DECL panel_solution aircraft_store_system::solve(const store_pose& pose, const onset_flow& onset,
                                                           workspace& scratch, moving_store_report* report) const {
+  return solve_with(pose, onset, nullptr, scratch, report);
+}
+
+STORESEP_DECL panel_solution aircraft_store_system::solve(const store_pose& pose, const onset_flow& onset,
+                                                          const Eigen::Matrix3Xd& added_velocity_A, workspace& scratch,
+                                                          moving_store_report* report) const {
+  const Eigen::Index n = sys_->a->size() + static_cast<Eigen::Index>(sys_->store.panel_count());
+  require(added_velocity_A.cols() == n, "added_velocity_A", added_velocity_A.cols(),
+          "one added air velocity per panel centroid of the aircraft and the store (" + std::to_string(n) +
+              " columns, A axes [m/s])");
+  require(added_velocity_A.allFinite(), "added_velocity_A", "a non-finite entry", "finite added velocities [m/s]");
+  return solve_with(pose, onset, &added_velocity_A, scratch, report);
+}
+
+STORESEP_DECL panel_solution aircraft_store_system::solve_with(const store_pose& pose, const onset_flow& onset,
+                                                               const Eigen::Matrix3Xd* added, workspace& scratch,
+                                                               moving_store_report* report) const {
   const blocks& B = *sys_;
   const double v2 = onset.freestream_A.squaredNorm();
   require(std::isfinite(v2) && v2 > 0.0, "onset.freestream_A", onset.freestream_A.transpose(),
@@ -196,30 +244,51 @@ STORESEP_DECL panel_solution aircraft_store_system::solve(const store_pose& pose
   const surface_mesh store_A = placed_store(B.store, pose);
   const detail::posed_set s(store_A, B.mach, B.options.wake_length);
   const Eigen::Index na = a.size(), ns = s.size(), n = na + ns;
+  // The external velocity split by set (panel_method::solve's `added`, per set's columns).
+  Eigen::Matrix3Xd added_a, added_s;
+  if (added) {
+    added_a = added->leftCols(na);
+    added_s = added->rightCols(ns);
+  }
+  const Eigen::Matrix3Xd* add_a = added ? &added_a : nullptr;
+  const Eigen::Matrix3Xd* add_s = added ? &added_s : nullptr;
 
   // The blocks of this pose, in the caller's workspace (~90 MB at 3,000 panels): reused from
   // pose to pose, fresh allocations would page-fault on every pose (measured 15 % of a pose's
   // time). Every entry used is overwritten by the fill, so the results do not depend on earlier calls.
   Eigen::MatrixXd &L_as = scratch.L_as, &S_as = scratch.S_as, &L_sa = scratch.L_sa, &S_sa = scratch.S_sa,
                   &L_ss_pose = scratch.L_ss, &S_ss_pose = scratch.S_ss;
-  detail::fill_block(a, s, false, B.coupled, B.options, L_as, S_as);
-  detail::fill_block(s, a, false, B.coupled, B.options, L_sa, S_sa);
   const bool rebuild = B.attitude_dependent && pose.R_AB != B.reference.R_AB;
-  if (rebuild) detail::fill_block(s, s, true, B.coupled, B.options, L_ss_pose, S_ss_pose);
+  // The blocks of this pose are in the workspace already when its last solve was this system's
+  // at this very pose (the field loop's outer iterations): the fill is deterministic, so reusing
+  // them gives the bits of a fresh fill.
+  const bool filled = scratch.filled_by == B.id && scratch.filled_pose.R_AB == pose.R_AB &&
+                      scratch.filled_pose.cg_A == pose.cg_A && L_as.rows() == na && L_as.cols() == ns &&
+                      L_sa.rows() == ns && L_sa.cols() == na;
+  if (!filled) {
+    scratch.filled_by = 0;  // until the fill is complete
+    detail::fill_block(a, s, false, B.coupled, B.options, L_as, S_as);
+    detail::fill_block(s, a, false, B.coupled, B.options, L_sa, S_sa);
+    if (rebuild) {
+      detail::fill_block(s, s, true, B.coupled, B.options, L_ss_pose, S_ss_pose);
+      L_ss_pose -= B.L_ss;  // kept as ΔL_ss = L_ss − L_ss(ref), below
+    }
+    scratch.filled_by = B.id;
+    scratch.filled_pose = pose;
+  }
   const Eigen::MatrixXd& S_ss = rebuild ? S_ss_pose : B.S_ss;
 
   // Right-hand side −S s0 − r0.
-  const Eigen::VectorXd s0a = detail::base_sources(a.set, a.source_scale, onset);
-  const Eigen::VectorXd s0s = detail::base_sources(s.set, s.source_scale, onset);
+  const Eigen::VectorXd s0a = detail::base_sources(a.set, a.source_scale, onset, add_a);
+  const Eigen::VectorXd s0s = detail::base_sources(s.set, s.source_scale, onset, add_s);
   Eigen::VectorXd b(n);
-  b.head(na) = -(B.S_aa * s0a + S_as * s0s) - detail::neumann_onset(a.set, onset);
-  b.tail(ns) = -(S_sa * s0a + S_ss * s0s) - detail::neumann_onset(s.set, onset);
+  b.head(na) = -(B.S_aa * s0a + S_as * s0s) - detail::neumann_onset(a.set, onset, add_a);
+  b.tail(ns) = -(S_sa * s0a + S_ss * s0s) - detail::neumann_onset(s.set, onset, add_s);
 
   const int threads = B.options.threads;
   // The store block's change from the factorised one (a rebuilt block; empty otherwise).
   // A rebuilt store block as its change from the factorised one, in place: dL_ss = L_ss − L_ss(ref).
-  Eigen::MatrixXd& dL_ss = L_ss_pose;
-  if (rebuild) dL_ss -= B.L_ss;
+  const Eigen::MatrixXd& dL_ss = L_ss_pose;
   // The true product y = L x (the residual checks).
   auto apply = [&](const Eigen::VectorXd& x, Eigen::VectorXd& y) {
     Eigen::VectorXd t;
@@ -345,8 +414,10 @@ STORESEP_DECL panel_solution aircraft_store_system::solve(const store_pose& pose
       const std::size_t j = static_cast<std::size_t>(on_store ? k - na : k);
       const Eigen::VectorXd& mu_p = on_store ? mus : mua;
       if (p.set.thin[j]) continue;  // below: the ring forces
-      const detail::panel_pressure q =
-          detail::closed_panel_pressure(p.set, p.gradient[j], B.frame, B.mach, j, mu_p, out.source[k], onset, v2);
+      Eigen::Vector3d u_add;
+      if (added) u_add = added->col(k);
+      const detail::panel_pressure q = detail::closed_panel_pressure(p.set, p.gradient[j], B.frame, B.mach, j, mu_p,
+                                                                     out.source[k], onset, v2, added ? &u_add : nullptr);
       out.surface_velocity.col(k) = q.velocity;
       out.pressure_coefficient[k] = q.cp;
       out.pressure_coefficient_linear[k] = q.cp_linear;
@@ -356,9 +427,9 @@ STORESEP_DECL panel_solution aircraft_store_system::solve(const store_pose& pose
   // ΔCp from the Kutta–Joukowski force of the ring edges.
   auto velocity = [&](const Eigen::Vector3d& x) { return detail::stretched_velocity(a, s, out, x, f); };
   detail::thin_sheet_loads(B.aircraft, a.set, detail::trailing_edge_wakes(B.aircraft), B.frame, onset, v2,
-                           B.options.threads, 0, 0, velocity, out);
+                           B.options.threads, 0, 0, velocity, out, add_a);
   detail::thin_sheet_loads(store_A, s.set, detail::trailing_edge_wakes(store_A), B.frame, onset, v2, B.options.threads,
-                           na, static_cast<Eigen::Index>(a.set.wakes.size()), velocity, out);
+                           na, static_cast<Eigen::Index>(a.set.wakes.size()), velocity, out, add_s);
   return out;
 }
 
@@ -400,6 +471,29 @@ STORESEP_DECL void aircraft_store_system::perturbation_velocities(const store_po
       out_A.col(k) = B.frame.to_physical_velocity(
           detail::stretched_velocity(*B.a, s, sol, B.frame.to_stretched(points_A.col(k)), B.options.far_field_factor));
   }, 1);
+}
+
+STORESEP_DECL void aircraft_store_system::perturbation_potentials(const store_pose& pose, const panel_solution& sol,
+                                                                  const Eigen::Matrix3Xd& points_A,
+                                                                  Eigen::VectorXd& out) const {
+  const blocks& B = *sys_;
+  const detail::posed_set s(placed_store(B.store, pose), B.mach, B.options.wake_length);
+  require(sol.doublet.size() == B.a->size() + s.size() && sol.source.size() == sol.doublet.size() &&
+              sol.wake_doublet.size() == static_cast<Eigen::Index>(B.a->set.wakes.size() + s.set.wakes.size()),
+          "solution.doublet", sol.doublet.size(), "a solution of this aircraft-store system");
+  out.resize(points_A.cols());
+  parallel_for(points_A.cols(), B.options.threads, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    for (std::ptrdiff_t k = begin; k < end; ++k)
+      out[k] = detail::stretched_potential(*B.a, s, sol, B.frame.to_stretched(points_A.col(k)), B.options.far_field_factor);
+  }, 1);
+}
+
+STORESEP_DECL std::vector<panel_geometry> aircraft_store_system::physical_panels(const store_pose& pose) const {
+  const blocks& B = *sys_;
+  std::vector<panel_geometry> out = B.a->set.physical;
+  const detail::posed_set s(placed_store(B.store, pose), B.mach, B.options.wake_length);
+  out.insert(out.end(), s.set.physical.begin(), s.set.physical.end());
+  return out;
 }
 
 STORESEP_DECL const surface_mesh& aircraft_store_system::aircraft_mesh() const { return sys_->aircraft; }

@@ -1,0 +1,276 @@
+#pragma once
+/// @file
+/// The store-load model of the coupled full-potential method (issue 11 stage 4; report 000 "AMAR":
+/// the panel method plus the field's nonlinear volume sources, field_panel_solver.hpp): the
+/// full-potential sibling of panel_aero.hpp. At every query the store, placed at its pose, and
+/// the aircraft are solved together with the field's volume sources, and the loads are the
+/// surface pressure integrated over the store's panels about the CG, plus the axial force from CA.
+///
+/// Formulation (per query, `load_query`; frames as panel_aero.hpp, the pieces shared through
+/// panel/detail/store_loads.hpp):
+///  1. the pose and the onset (panel_aero.hpp steps 1–2: the store's velocity and rate in the
+///     tangency condition, report 000 eq. 8);
+///  2. the panel side is the `aircraft_store_system` at that pose (moving_store.hpp: aircraft
+///     and store blocks factorised once, the cross blocks per pose, filled once per query and
+///     reused by every outer iteration), seen by the loop through `store_system_panels`;
+///  3. the field box is fixed in the aircraft frame (report 000's configuration-independent grid:
+///     `field_panel_box`, the grid and the FFT kernel of the volume integral built once and shared);
+///     the band (the cells the surfaces cut or lie near) is classified per pose, the store moves;
+///  4. the coupled loop (field_panel_solver.hpp, report 000 "Numerical Procedure" with the
+///     under-relaxation of G) from the **carriage G** (below) to the load tolerance on the store's
+///     loads (`store_only`, about the CG);
+///  5. the store panels' Cp (isentropic or linear, panel_aero.hpp step 3; it includes u_vol, the
+///     volume sources' velocity) → wrench (F_B = −q∞ Σ Cp A n, M_B = Σ c × F, the axial force
+///     −q̄ S CA) → coefficients (report 003).
+///
+/// DECISION — the warm start. Construction solves the loop with the store at carriage from G = 0
+/// (cold) and keeps its G; every query starts from that carriage G, not from the previous
+/// query's. So a query's result depends on its pose and onset alone (history-free): trajectories
+/// are bit-identical for any thread count and any order of queries, and a restart is
+/// bit-identical without carrying the ~10⁵ doubles of G in the restart file. The price: a pose far
+/// from carriage starts further from its solution than the previous step's G would be.
+///
+/// Statuses. A query whose loop ends `diverged` throws `full_potential_aero_error` (a
+/// std::runtime_error: like table_range_error it propagates out of simulator::run, naming the
+/// time, the pose and the loop's figures); one that ends on `iteration_budget` throws the same
+/// with `unconverged: error` (the default) and, with `unconverged: warn`, returns the last
+/// iterate's loads and is counted (`unconverged_queries()`; the run's validity warnings say that
+/// such queries are counted, and `last` in the workspace holds each query's figures). The
+/// carriage solve at construction: `diverged` is refused (invalid_input), `iteration_budget`
+/// refused with `error`, a validity warning with `warn` (the option of the FP flowfield's
+/// `unconverged` key, build_full_potential.ipp).
+///
+/// Validity (`validity_warnings`): a run that does not start at carriage (the model places the
+/// store relative to carriage), the fin-root and paneling warnings of panel_aero, an unconverged
+/// carriage solve, a supersonic pocket in the carriage field (max local Mach ≥ 1: the bias
+/// switching of band_field applies), and the `warn` policy's counting.
+///
+/// Immutable after construction (the factorised system, the box and the carriage G are shared by
+/// copies through shared_ptr<const>; the counters are atomics that no result reads); a query's
+/// scratch (the pose's blocks, Cp, the loop's figures) is in a `workspace` the caller owns, one
+/// per trajectory. Frames and units: SI; the field in the solver frame S of `solver_placement::
+/// for_flight(α, β, carriage CG)` (x_S along u∞), its box given in S's stretched coordinates
+/// (ξ = x_S/β), so a query must have the model's airspeed, Mach, α and β (`initialise` checks).
+///
+/// Measured (tests/aero_full_potential/full_potential_aero_test.cpp, "[fp_aero]", Release, coarse
+/// WL/AD half wing + pylon and finned store, h 0.5 m):
+///  - linear limit (band.nonlinear = false): the coefficients equal panel_aero's bit for bit at
+///    carriage and at a displaced, rotated, moving pose, one outer iteration (asserted to 1e-10);
+///  - independent path: at carriage the store loads equal field_panel_solver on a panel_method of
+///    the merged mesh (one LU) within the loop's load tolerance (see the test for the figure);
+///  - M 0.6: the FP carriage loads against panel_aero's: the nonlinear correction (see the test);
+///  - warm start: a displaced pose from the carriage G meets the cold start within the load
+///    tolerance in fewer outer iterations (see the test for the counts).
+/// Benchmark figures: benchmarks/aero_full_potential_bench.cpp (if built; see its comment).
+///
+/// Not built: ∂φ/∂t (quasi-steady, as panel_aero); the field's own symmetry plane (the volume
+/// integral has no mirror, so a half-aircraft mesh is a half aircraft in free air); a box that
+/// moves with the store; warm starts from the previous query (see the decision).
+
+#include <Eigen/Core>
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "storesep/aero/concepts.hpp"
+#include "storesep/aero/full_potential/box_grid.hpp"
+#include "storesep/aero/full_potential/field_panel_solver.hpp"
+#include "storesep/aero/full_potential/full_potential_flowfield.hpp"
+#include "storesep/aero/panel/detail/store_loads.hpp"
+#include "storesep/aero/panel/moving_store.hpp"
+#include "storesep/aero/panel/panel_aero.hpp"
+#include "storesep/core/config.hpp"
+#include "storesep/core/error.hpp"
+#include "storesep/geometry/store_geometry.hpp"
+#include "storesep/loads/aero_coefficients.hpp"
+#include "storesep/loads/load_query.hpp"
+#include "storesep/loads/run_context.hpp"
+
+namespace storesep::aero::full_potential {
+
+/// What a query (or the carriage solve) does when the coupled loop stops on its iteration budget.
+enum class unconverged_policy { error, warn };
+
+/// What full_potential_aero needs besides the geometry, the flight condition and the box.
+struct full_potential_aero_options {
+  panel::paneling_options paneling{};
+  panel::panel_method_options solver{};
+  panel::moving_store_options iteration{};
+  panel::pressure_rule cp = panel::pressure_rule::isentropic;
+  /// The loop's settings: airspeed, references, moment reference and store_only are set by the
+  /// model (the constructor's airspeed, the store's S and L, its CG; the store's loads).
+  field_panel_settings field{};
+  unconverged_policy unconverged = unconverged_policy::error;
+  /// Throws `invalid_input` naming `path`.<field>.
+  STORESEP_DECL void validate(const std::string& path) const;
+};
+
+/// A query whose coupled loop diverged, or (unconverged: error) stopped on its iteration budget.
+class full_potential_aero_error : public std::runtime_error {
+ public:
+  full_potential_aero_error(field_panel_status status, double t, int outer_iterations, double load_change,
+                            const std::string& where)
+      : std::runtime_error(compose(status, t, outer_iterations, load_change, where)),
+        status_(status),
+        t_(t),
+        outer_iterations_(outer_iterations),
+        load_change_(load_change) {}
+  field_panel_status status() const noexcept { return status_; }
+  double time() const noexcept { return t_; }
+  int outer_iterations() const noexcept { return outer_iterations_; }
+  double load_change() const noexcept { return load_change_; }
+
+ private:
+  STORESEP_DECL static std::string compose(field_panel_status status, double t, int outer_iterations,
+                                           double load_change, const std::string& where);
+  field_panel_status status_;
+  double t_;
+  int outer_iterations_;
+  double load_change_;
+};
+
+/// One query's loop figures (the workspace's `last`).
+struct full_potential_query_report {
+  field_panel_status status = field_panel_status::converged;
+  int outer_iterations = 0;
+  double load_change = 0.0;     ///< the last iteration's
+  double max_local_mach = 0.0;  ///< the last field solve's
+};
+
+class full_potential_aero {
+ public:
+  using policy_kind = aero_model_tag;
+  static constexpr bool includes_rate_damping = true;
+  static constexpr bool reads_airflow = true;
+
+  /// Scratch of one trajectory's queries: the pose's blocks of the panel solve, the store
+  /// panels' Cp and the last query's loop figures.
+  struct workspace {
+    Eigen::VectorXd cp;
+    panel::aircraft_store_system::workspace system;
+    full_potential_query_report last;
+  };
+  workspace make_workspace() const {
+    workspace ws;
+    ws.cp.setZero(loads_->panels);
+    return ws;
+  }
+
+  /// @param geometry  store body, fins, reference area and length (`store_geometry::validate`)
+  /// @param cg_from_nose  the CG's station aft of the nose tip [m] (the store mesh's origin)
+  /// @param axial_force_coefficient  CA, referred to q̄ S_ref
+  /// @param carriage  the CG and attitude at carriage in A
+  /// @param aircraft  the parent aircraft
+  /// @param flight  the freestream the field is solved for (its Mach 0 <= M < 1, airspeed, α, β)
+  /// @param grid  the field box in the solver frame S (stretched ξ = x_S/β; S from
+  ///              `solver_placement::for_flight(α, β, carriage.cg_A)`), stretch_mach = M
+  /// @throws invalid_input naming the field, before any work; and when the carriage solve
+  ///         diverges (or, unconverged: error, stops on its budget).
+  STORESEP_DECL full_potential_aero(geometry::store_geometry geometry, double cg_from_nose,
+                                    double axial_force_coefficient, carriage_placement carriage,
+                                    const aircraft::aircraft_configuration& aircraft,
+                                    const flight_condition<double>& flight, const box_grid_settings& grid,
+                                    full_potential_aero_options options = {});
+
+  reference_geometry<double> reference() const { return {reference_area_, reference_length_}; }
+
+  /// Hook: the flight is the field's (Mach, airspeed, α, β), the query's CG is the mesh's.
+  STORESEP_DECL void initialise(const run_context<double>& ctx) const;
+  /// Hook: the run's validity warnings (see the file comment).
+  STORESEP_DECL std::vector<std::string> validity_warnings(const run_context<double>& ctx) const;
+
+  aero_coefficients<double> coefficients(const load_query<double>& q, workspace& ws) const {
+    if (!(q.airflow.q_inf > 0.0)) return {};
+    return coefficients_from_wrench(wrench(q, ws), reference(), q.airflow.q_inf);
+  }
+  aero_coefficients<double> coefficients(const load_query<double>& q) const {
+    workspace ws = make_workspace();
+    return coefficients(q, ws);
+  }
+
+  /// The aerodynamic wrench about the CG in body axes [N, N m] (the file comment; throws
+  /// full_potential_aero_error on a failed loop, see "Statuses").
+  STORESEP_DECL body_wrench<double> wrench(const load_query<double>& q, workspace& ws) const;
+  body_wrench<double> wrench(const load_query<double>& q) const {
+    workspace ws = make_workspace();
+    return wrench(q, ws);
+  }
+
+  /// The coupled loop at a pose for an onset (its freestream the field's), from `initial_source`
+  /// (null: G = 0, the cold start; queries pass `carriage_source()`), the blocks in `scratch`.
+  STORESEP_DECL field_panel_result solve_pose(const panel::store_pose& pose, const panel::onset_flow& onset,
+                                              const Eigen::VectorXd* initial_source,
+                                              panel::aircraft_store_system::workspace& scratch) const;
+
+  /// Pressure coefficients of the store's panels (panel_aero.hpp step 3) from a combined solution.
+  STORESEP_DECL void store_pressure(const panel::panel_solution& s, Eigen::VectorXd& cp) const;
+
+  /// The store at carriage (its attitude and CG in A).
+  panel::store_pose carriage_pose() const {
+    return {carriage_.attitude_AB.toRotationMatrix(), carriage_.cg_A};
+  }
+  /// The carriage solve's G per box cell [1/m] (the warm start of every query).
+  const Eigen::VectorXd& carriage_source() const { return solution_->source; }
+  /// The carriage solve's figures (its status, outer iterations, history, max local Mach).
+  const field_panel_diagnostics& carriage_diagnostics() const { return solution_->diagnostics; }
+  /// The carriage solve's store loads (field_panel_iteration::loads: A axes about the CG).
+  const std::array<double, 6>& carriage_loads() const { return solution_->loads; }
+
+  const panel::aircraft_store_system& system() const { return *system_; }
+  const field_panel_box& box() const { return *box_; }
+  const solver_placement& placement() const { return placement_; }
+  const field_panel_settings& field_settings() const { return field_; }
+  const full_potential_aero_options& options() const { return options_; }
+  const carriage_placement& carriage() const { return carriage_; }
+  double axial_force_coefficient() const { return CA_; }
+  double mach() const { return mach_; }
+  double airspeed() const { return airspeed_; }
+  /// Queries (over every copy and thread) that stopped on the iteration budget under `warn`.
+  long unconverged_queries() const { return counters_->unconverged.load(); }
+  /// Queries evaluated (over every copy and thread).
+  long queries() const { return counters_->queries.load(); }
+
+  static constexpr const char* warn_policy_warning =
+      "full-potential model: unconverged: warn, so a query whose coupled loop stops on its iteration budget runs on "
+      "its last iterate (counted in unconverged_queries()) instead of ending the run";
+
+ private:
+  struct counters {
+    std::atomic<long> queries{0}, unconverged{0};
+  };
+  struct carriage_solution {
+    Eigen::VectorXd source;
+    field_panel_diagnostics diagnostics;
+    std::array<double, 6> loads{};
+  };
+  /// Ends a query or the carriage solve per the statuses (the file comment).
+  STORESEP_DECL void check_status(const field_panel_diagnostics& d, double t, const std::string& where) const;
+
+  double CA_;
+  double cg_from_nose_;
+  carriage_placement carriage_;
+  full_potential_aero_options options_;
+  double mach_ = 0.0, airspeed_ = 0.0, alpha_ = 0.0, sideslip_ = 0.0;
+  double reference_area_ = 1, reference_length_ = 1;
+  bool free_root_fins_ = false;
+  int circumferential_used_ = 0;
+  solver_placement placement_;
+  field_panel_settings field_;
+  std::shared_ptr<const panel::aircraft_store_system> system_;
+  std::shared_ptr<const field_panel_box> box_;
+  std::shared_ptr<const panel::detail::store_panel_geometry> loads_;
+  std::shared_ptr<const carriage_solution> solution_;
+  std::shared_ptr<counters> counters_ = std::make_shared<counters>();
+};
+
+static_assert(AeroModel<full_potential_aero, double>);
+
+}  // namespace storesep::aero::full_potential
+
+#if defined(STORESEP_HEADER_ONLY)
+#  include "storesep/aero/full_potential/impl/full_potential_aero.ipp"
+#endif
