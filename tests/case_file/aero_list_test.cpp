@@ -54,7 +54,15 @@ std::vector<aero_spec> non_default_specs() {
   panel.solver.paneling.body = {30, 16};
   panel.solver.far_field_factor = 6.0;
   panel.cp = panel_cp_rule::linear;
-  return {no_aero_spec{}, constant, stability, history, grid, on_grid, in_freestream, panel};
+  full_potential_aero_spec fp;  // issue 11's full-potential store loads (tests/case_file/full_potential_aero_case_test.cpp)
+  fp.axial_force_coefficient = 0.135;
+  fp.solver.paneling.body = {20, 12};
+  fp.cp = panel_cp_rule::linear;
+  fp.drop_distance = 1.5;
+  fp.full_potential = full_potential_spec{};
+  fp.full_potential->spacing = 0.5;
+  fp.full_potential->unconverged = full_potential_unconverged::warn;
+  return {no_aero_spec{}, constant, stability, history, grid, on_grid, in_freestream, panel, fp};
 }
 
 json written(const aero_spec& s) {

@@ -11,6 +11,7 @@
 
 #include "storesep/io/case_file/aero/coefficient_history.hpp"
 #include "storesep/io/case_file/aero/constant.hpp"
+#include "storesep/io/case_file/aero/full_potential.hpp"
 #include "storesep/io/case_file/aero/grid_table.hpp"
 #include "storesep/io/case_file/aero/none.hpp"
 #include "storesep/io/case_file/aero/panel.hpp"
@@ -28,7 +29,8 @@ using aero_list = policy_list<
     named_policy<coefficient_history_model,   "coefficient_history",   "coefficients against time (CSV or inline)">,
     named_policy<grid_table_model,            "grid_table",            "coefficients on a grid of position, attitude, Mach (CSV or inline)">,
     named_policy<slender_body_model,          "slender_body",          "report 002's slender-body loads in the aircraft's flowfield">,
-    named_policy<panel_model,                 "panel",                 "3-D panel method: store and aircraft solved together, surface pressure on the store">>;
+    named_policy<panel_model,                 "panel",                 "3-D panel method: store and aircraft solved together, surface pressure on the store">,
+    named_policy<full_potential_model,        "full_potential",        "report 000's coupled full-potential method: panels plus the field's volume sources, surface pressure on the store">>;
 // clang-format on
 
 /// A case's aero model: the spec of one entry of `aero_list` (the variant's index is the

@@ -21,12 +21,14 @@
 /// l_ref = √S_ref about the carriage CG (a scale for the test only).
 /// Every error names the key path ("aero.flowfield.full_potential.…", "flight.mach").
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "storesep/aero/full_potential/box_grid.hpp"
 #include "storesep/aero/full_potential/field_panel_flowfield.hpp"
+#include "storesep/aero/full_potential/full_potential_aero.hpp"
 #include "storesep/core/config.hpp"
 #include "storesep/environment/flight_condition.hpp"
 #include "storesep/io/case_file/case_spec.hpp"
@@ -57,6 +59,20 @@ struct full_potential_build {
 
 /// Steps 1–4 (the file comment).
 STORESEP_DECL full_potential_build make_full_potential_flowfield(const case_spec& c, const flight_condition<double>& fc);
+
+/// The field box of step 1 from its pieces: the full-potential settings `fs`, the panel settings
+/// the aircraft is paneled with, and the store path's extent (`store_path_box`) with its margin;
+/// `key` the path of the settings' block ("aero.flowfield.full_potential", "aero.full_potential").
+STORESEP_DECL full_potential_box make_full_potential_box(const case_spec& c, const flight_condition<double>& fc,
+                                                         const full_potential_spec& fs, const panel_solver_spec& ps,
+                                                         double drop_distance, double lateral_half_width,
+                                                         double aft_drift, double path_margin, const std::string& key);
+
+/// Aero model "full_potential" (aero/full_potential.hpp): the store-load model of a case, its
+/// box as step 1 (the aircraft's panels and the store path of the model's keys, refused before
+/// any work), the carriage solve's status as step 3 (full_potential_aero.hpp "Statuses").
+STORESEP_DECL std::shared_ptr<const aero::full_potential::full_potential_aero> make_full_potential_aero(
+    const case_spec& c, const flight_condition<double>& fc);
 
 }  // namespace storesep::io::case_file
 

@@ -15,6 +15,7 @@
 #include "storesep/aero/panel/panel_flowfield.hpp"
 #include "storesep/aero/panel/paneling.hpp"
 #include "storesep/core/parallel_for.hpp"
+#include "storesep/io/case_file/build.hpp"
 #include "storesep/io/case_file/build_full_potential.hpp"
 #include "storesep/io/case_file/build_panel.hpp"
 #include "storesep/io/case_file/build_slender_body.hpp"
@@ -31,10 +32,18 @@ STORESEP_DECL std::string fp_fixed(double v, int digits) {
 }  // namespace detail
 
 STORESEP_DECL full_potential_box make_full_potential_box(const case_spec& c, const flight_condition<double>& fc) {
-  namespace fp = aero::full_potential;
   const slender_body_spec& s = std::get<slender_body_spec>(c.aero);
   const flowfield_spec& f = s.flowfield;
-  const full_potential_spec fs = f.full_potential_settings();
+  return make_full_potential_box(c, fc, f.full_potential_settings(), f.panel_settings(), f.drop_distance,
+                                 f.lateral_half_width, f.aft_drift, f.margin, "aero.flowfield.full_potential");
+}
+
+STORESEP_DECL full_potential_box make_full_potential_box(const case_spec& c, const flight_condition<double>& fc,
+                                                         const full_potential_spec& fs, const panel_solver_spec& ps,
+                                                         double drop_distance, double lateral_half_width,
+                                                         double aft_drift, double path_margin,
+                                                         const std::string& block) {
+  namespace fp = aero::full_potential;
   const double mach = fc.mach();
   require(mach < 1.0, "flight.mach", mach, "a subsonic freestream (M < 1)",
           "the coupled full-potential field is solved in Goethert-stretched coordinates (M < 1)");
@@ -58,11 +67,11 @@ STORESEP_DECL full_potential_box make_full_potential_box(const case_spec& c, con
   } else {
     // The aircraft's panels (paneled only: no factorisation) and the store path's box.
     const aero::panel::surface_mesh mesh =
-        aero::panel::mesh_aircraft(make_aircraft(*c.aircraft), make_paneling_options(f.panel_settings()));
+        aero::panel::mesh_aircraft(make_aircraft(*c.aircraft), make_paneling_options(ps));
     for (const Eigen::Vector3d& v : mesh.vertices) add(v);
     const aero::aircraft::grid_box path = aero::aircraft::store_path_box(
-        carriage.cg_A, make_store_geometry(c.store).body.length(), f.drop_distance, f.lateral_half_width, f.aft_drift,
-        f.margin);
+        carriage.cg_A, make_store_geometry(c.store).body.length(), drop_distance, lateral_half_width, aft_drift,
+        path_margin);
     add_corners(path.lower_A, path.upper_A);
     pad = fs.margin;
   }
@@ -74,7 +83,7 @@ STORESEP_DECL full_potential_box make_full_potential_box(const case_spec& c, con
   g.stretch_mach = mach;
   g.lower = Eigen::Vector3d(lo.x() / beta, lo.y(), lo.z());  // stretched: ξ = x_S/β (box_grid.hpp)
   g.upper = Eigen::Vector3d(hi.x() / beta, hi.y(), hi.z());
-  const std::string key = "aero.flowfield.full_potential.spacing";
+  const std::string key = block + ".spacing";
   out.cells = 1.0;
   Eigen::Vector3d n;
   for (int d = 0; d < 3; ++d) {
@@ -85,7 +94,7 @@ STORESEP_DECL full_potential_box make_full_potential_box(const case_spec& c, con
   const std::string shape = text(n.x()) + " x " + text(n.y()) + " x " + text(n.z()) + " = " + text(out.cells) + " cells";
   if (out.cells > fs.max_cells)
     throw invalid_input(key, text(fs.spacing),
-                        "a cell edge whose box fits aero.flowfield.full_potential.max_cells = " + text(fs.max_cells) +
+                        "a cell edge whose box fits " + block + ".max_cells = " + text(fs.max_cells) +
                             " (this box needs " + shape + ", about " + detail::fp_fixed(0.6e-6 * out.cells, 1) +
                             " GB)",
                         "raise the spacing or max_cells, or give a smaller \"box\"");
@@ -174,6 +183,62 @@ STORESEP_DECL full_potential_build make_full_potential_flowfield(const case_spec
                     ", volume integral " + detail::fp_fixed(d.volume_seconds, 2) + ", Dirichlet values " +
                     detail::fp_fixed(d.boundary_seconds, 2) + " s)";
   return out;
+}
+
+}  // namespace storesep::io::case_file
+
+namespace storesep::io::case_file {
+
+STORESEP_DECL std::shared_ptr<const aero::full_potential::full_potential_aero> make_full_potential_aero(
+    const case_spec& c, const flight_condition<double>& fc) {
+  namespace fp = aero::full_potential;
+  const full_potential_aero_spec& s = std::get<full_potential_aero_spec>(c.aero);
+  require(!s.solver.pressure_kutta, "aero.pressure_kutta", "true",
+          "false with aero model \"full_potential\" (the moving-store solver has Morino's Kutta condition only)");
+  const full_potential_spec fs = s.full_potential_settings();
+  // The box before any work (step 1 of build_full_potential.hpp): its cells against max_cells.
+  const full_potential_box box = make_full_potential_box(c, fc, fs, s.solver, s.drop_distance, s.lateral_half_width,
+                                                         s.aft_drift, 0.0, "aero.full_potential");
+  fp::full_potential_aero_options o;
+  o.paneling = make_paneling_options(s.solver);
+  o.solver = make_panel_method_options(s.solver);
+  o.cp = s.cp == panel_cp_rule::linear ? aero::panel::pressure_rule::linear : aero::panel::pressure_rule::isentropic;
+  o.field.relaxation = fs.relaxation;
+  o.field.load_tolerance = fs.load_tolerance;
+  o.field.max_outer_iterations = fs.max_outer_iterations;
+  o.field.band.bias = {fs.bias.coefficient, fs.bias.switching_mach};
+  o.field.band.nonlinear = fs.nonlinear;
+  o.field.threads = resolve_thread_count(s.solver.threads);
+  o.unconverged = fs.unconverged == full_potential_unconverged::warn ? fp::unconverged_policy::warn
+                                                                      : fp::unconverged_policy::error;
+  return std::make_shared<const fp::full_potential_aero>(make_store_geometry(c.store), c.store.cg_from_nose,
+                                                         s.axial_force_coefficient, make_carriage_placement(c.carriage),
+                                                         make_aircraft(*c.aircraft), fc, box.grid, o);
+}
+
+STORESEP_DECL aero_build full_potential_model::build(const settings_type& s, const case_spec& c,
+                                                     const flight_condition<double>& fc) {
+  namespace fp = aero::full_potential;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::shared_ptr<const fp::full_potential_aero> m = make_full_potential_aero(c, fc);
+  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const fp::field_panel_diagnostics& d = m->carriage_diagnostics();
+  const aero::panel::aircraft_store_system& sys = m->system();
+  aero_build b;
+  b.description = "coupled full potential (report 000): store (" + std::to_string(sys.store_panels()) +
+                  " panels) and aircraft (" + std::to_string(sys.aircraft_panels()) + " panels) with the field's " +
+                  std::to_string(m->box().grid().cell_count()) + " cells at every pose, M " + detail::fp_fixed(fc.mach(), 3) +
+                  ", " + (s.cp == panel_cp_rule::linear ? "linear" : "isentropic") + " Cp, CA " +
+                  detail::fp_fixed(s.axial_force_coefficient, 4) + "; carriage solve " +
+                  std::to_string(d.outer_iterations) + " outer iterations, max local Mach " +
+                  detail::fp_fixed(d.max_local_mach, 3) + ", with the factorisation " + detail::fp_fixed(dt, 2) +
+                  " s; every query warm-started from the carriage G";
+  const rigid_body_state<double> carriage = make_carriage_placement(c.carriage).carriage_state(fc);
+  const mass_properties<double> mp(1.0, Eigen::Matrix3d::Identity(), Eigen::Vector3d(-c.store.cg_from_nose, 0, 0));
+  const run_context<double> ctx{fc, mp, carriage};
+  for (std::string& w : m->validity_warnings(ctx)) b.warnings.push_back(std::move(w));
+  b.aero = *m;
+  return b;
 }
 
 }  // namespace storesep::io::case_file

@@ -313,6 +313,23 @@ STORESEP_DECL void panel_model::describe(std::ostream& out, const settings_type&
       << (s.cp == panel_cp_rule::isentropic ? "isentropic" : "linear") << " Cp";
 }
 
+STORESEP_DECL void full_potential_model::check(const settings_type&, const case_spec& c) {
+  const char* why = "(aero model \"full_potential\" panels the store and the aircraft and solves them together with the field)";
+  if (!c.store.geometry)
+    throw invalid_input("store.geometry", "nothing (missing)",
+                        std::string("the store's body and fins {\"body\", \"fins\"} ") + why);
+  if (!c.aircraft)
+    throw invalid_input("aircraft", "nothing (missing)", std::string("the aircraft configuration {\"surfaces\", ...} ") + why);
+  if (!c.carriage.cg_A)
+    throw invalid_input("carriage.cg_A", "nothing (missing)",
+                        std::string("the store CG at carriage [x, y, z] in aircraft axes ") + why);
+}
+
+STORESEP_DECL void full_potential_model::describe(std::ostream& out, const settings_type& s) {
+  out << ", CA " << s.axial_force_coefficient << " (the one axial-force input), "
+      << (s.cp == panel_cp_rule::isentropic ? "isentropic" : "linear") << " Cp, coupled full-potential field";
+}
+
 STORESEP_DECL void flowfield_codec::read(object_reader& r, std::string_view key, flowfield_spec& v) {
   if (!r.has(key)) {
     r.optional(key);

@@ -1,0 +1,204 @@
+// Aero model "full_potential" in case files (io/case_file/aero/full_potential.hpp, built by
+// impl/build_full_potential.ipp): report 000's coupled method as the store-load model
+// (aero/full_potential/full_potential_aero.hpp). The coarse wing, pylon and store of
+// full_potential_case_test.cpp, few panels, a 0.5 m box: the whole file is cheap.
+//  - the case loads, writes back to the same spec, builds and says what the carriage solve did;
+//  - the wiring: the linear limit ("nonlinear": false) gives aero model "panel"'s coefficients
+//    with the same paneling at carriage and at a moved pose (the same solve: to 1e-10);
+//  - hostile inputs are refused before any work, naming the key;
+//  - a short run with the held aero step ends normally.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "aero_store/store_query.hpp"
+#include "case_fixtures.hpp"
+#include "runner_fixtures.hpp"
+#include "storesep/io/case_file/build.hpp"
+#include "storesep/io/case_file/build_full_potential.hpp"
+#include "storesep/io/case_file/detail/json.hpp"
+#include "storesep/io/case_file/parse.hpp"
+#include "storesep/io/case_file/write.hpp"
+#include "support/coarse_settings.hpp"
+
+// Every test file is one namespace (tests/CMakeLists.txt: unity builds).
+namespace STORESEP_UNITY_ID {
+
+namespace {
+
+using namespace storesep;
+using namespace storesep::io::case_file;
+using nlohmann::json;
+using Catch::Matchers::Contains;
+
+/// The coarse wing, pylon and generic store of full_potential_case_test.cpp, the store's loads
+/// from the coupled full-potential method at M 0.6.
+json fp_aero_case() {
+  const double d = 1.6667 * units::foot, r = 0.5 * d;
+  json c = json::parse(R"({
+    "schema": "storesep-case/1",
+    "name": "fp",
+    "units": "SI",
+    "store": {
+      "mass": 907.185, "cg_from_nose": 1.41732,
+      "inertia": {"Ixx": 27.116, "Iyy": 488.09, "Izz": 488.09},
+      "reference": {"area": {"value": 2.18166, "unit": "ft^2"}, "length": {"value": 1.6667, "unit": "ft"}}
+    },
+    "flight": {"density": 0.53043, "airspeed": 200.0, "mach": 0.6, "angle_of_attack": 2},
+    "ejector": {"model": "pistons", "pistons": [
+      {"name": "forward piston", "station": 1.2375, "height_above_axis": 0.254, "force": 10675.7, "stroke": 0.1},
+      {"name": "aft piston", "station": 1.7465, "height_above_axis": 0.254, "force": 42702.9, "stroke": 0.1}]},
+    "aero": {"model": "full_potential", "CA": 0.3,
+             "paneling": {"body": {"axial": 12, "circumferential": 8}, "surface": {"chordwise": 4},
+                          "fins": {"chordwise": 2, "spanwise": 1}},
+             "drop_distance": 0.5, "lateral_half_width": 0.2, "aft_drift": 0.2,
+             "full_potential": {"spacing": 0.5, "margin": 0.5}},
+    "aircraft": {
+      "surfaces": [
+        {"name": "wing", "kind": "wing", "mirrored": true, "chordwise_panels": 4, "spanwise_panels": 8,
+         "spanwise_spacing": "half_cosine_tip",
+         "sections": [
+           {"leading_edge_A": [0, 0, 0], "chord": 7.62, "airfoil": {"name": "NACA 64A010"}},
+           {"leading_edge_A": [-3.302, 3.302, 0], "chord": 4.318, "airfoil": {"name": "NACA 64A010"}},
+           {"leading_edge_A": [-6.604, 6.604, 0], "chord": 1.016, "airfoil": {"name": "NACA 64A010"}}]},
+        {"name": "pylon", "kind": "pylon", "mirrored": true, "chordwise_panels": 3, "spanwise_panels": 2,
+         "sections": [
+           {"leading_edge_A": [-4.1402, 3.302, 0], "chord": 2.032,
+            "airfoil": {"thickness": "ogive_flat_ogive", "thickness_ratio": 0.1}},
+           {"leading_edge_A": [-4.1402, 3.302, 0.3556], "chord": 2.032,
+            "airfoil": {"thickness": "ogive_flat_ogive", "thickness_ratio": 0.1}}]}]
+    },
+    "integrator": "classic_rk4",
+    "step_controller": {"model": "fixed", "dt": 5e-4},
+    "termination": {"end_time": 0.02}
+  })");
+  c["store"]["geometry"] = {
+      {"body", json::array({{{"shape", "tangent_ogive_nose"}, {"length", 0.762}, {"radius", r}},
+                            {{"shape", "cylinder"}, {"length", 1.524}},
+                            {{"shape", "tangent_ogive_boattail"}, {"length", 0.7366}, {"radius", 0.1524}}})},
+      {"fins", json::array({{{"count", 4},
+                             {"orientation", "x"},
+                             {"root_chord", 0.38},
+                             {"tip_chord", 0.10},
+                             {"semispan", 0.28},
+                             {"leading_edge_sweep", 45},
+                             {"root_leading_edge_station", 0.762 + 1.524 + 0.7366 - 0.38}}})}};
+  c["carriage"] = {{"cg_A", {-4.1402 - 1.016, 3.302, 0.3556 + r}}};
+  return c;
+}
+
+case_spec parsed(const json& c) { return parse_case(c, ".", "test"); }
+invalid_input error_of(const json& c) {
+  return test::thrown_by([&] { (void)build_case(parsed(c)); });
+}
+}  // namespace
+
+TEST_CASE("A case with aero model \"full_potential\" loads, writes back, builds and reports the carriage solve",
+          "[case_file][case_fp_aero][coarse_under_sanitizers]") {
+  const json c = fp_aero_case();
+  const case_spec spec = parsed(c);
+  const full_potential_aero_spec& a = std::get<full_potential_aero_spec>(spec.aero);
+  REQUIRE(a.full_potential);
+  CHECK(a.full_potential->spacing == 0.5);
+  CHECK(a.drop_distance == 0.5);
+  const json written = to_json(spec);
+  CHECK(parse_case(written, ".", "again") == spec);
+  CHECK(written["aero"]["model"] == "full_potential");
+
+  const case_setup s = build_case(spec);
+  INFO(s.aero_description);
+  CHECK_THAT(s.aero_description, Contains("coupled full potential"));
+  CHECK_THAT(s.aero_description, Contains("outer iterations"));
+  CHECK_THAT(s.aero_description, Contains("warm-started from the carriage G"));
+  const aero_coefficients<double> l = test::coefficients_at(s.aero, s.carriage, s.flight, s.store);
+  CHECK(std::isfinite(l.CN));
+  CHECK(l.CA == Approx(0.3));
+}
+
+TEST_CASE("Aero model \"full_potential\" in the linear limit gives aero model \"panel\"'s coefficients",
+          "[case_file][case_fp_aero][coarse_under_sanitizers]") {
+  // "nonlinear": false: G_nl ≡ 0, so the coupled loop's panel solve is the panel model's own
+  // (full_potential_aero.hpp, "Measured"): the same numbers to round-off through the case file.
+  json c = fp_aero_case();
+  c["aero"]["full_potential"]["nonlinear"] = false;
+  json p = c;
+  p["aero"].erase("full_potential");
+  p["aero"].erase("drop_distance");
+  p["aero"].erase("lateral_half_width");
+  p["aero"].erase("aft_drift");
+  p["aero"]["model"] = "panel";
+  const case_setup f = build_case(parsed(c)), q = build_case(parsed(p));
+  for (double drop : {0.0, 0.3}) {
+    rigid_body_state<double> x = f.carriage;
+    x.p_WB_W.z() += drop;
+    x.q_WB = x.q_WB * Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * drop, Eigen::Vector3d::UnitY()));
+    const aero_coefficients<double> a = test::coefficients_at(f.aero, x, f.flight, f.store),
+                                    b = test::coefficients_at(q.aero, x, q.flight, q.store);
+    INFO("drop " << drop << ": CN " << a.CN << " / " << b.CN << ", Cm " << a.Cm << " / " << b.Cm);
+    CHECK(a.CN == Approx(b.CN).epsilon(1e-10).margin(1e-12));
+    CHECK(a.CY == Approx(b.CY).epsilon(1e-10).margin(1e-12));
+    CHECK(a.Cl == Approx(b.Cl).epsilon(1e-10).margin(1e-12));
+    CHECK(a.Cm == Approx(b.Cm).epsilon(1e-10).margin(1e-12));
+    CHECK(a.Cn == Approx(b.Cn).epsilon(1e-10).margin(1e-12));
+    CHECK(std::abs(b.CN) > 1e-3);
+  }
+}
+
+TEST_CASE("Hostile \"full_potential\" aero settings are refused before any work, naming the key",
+          "[case_file][case_fp_aero][coarse_under_sanitizers]") {
+  const std::string fp = "aero.full_potential.";
+  {
+    json c = fp_aero_case();
+    c["aero"]["full_potential"]["spacing"] = -0.5;
+    CHECK(error_of(c).field() == fp + "spacing");
+  }
+  {
+    json c = fp_aero_case();
+    c["aero"]["full_potential"]["spacing"] = 0.02;  // the cell budget, before any solve
+    const invalid_input e = error_of(c);
+    CHECK(e.field() == fp + "spacing");
+    CHECK_THAT(e.what(), Contains("this box needs"));
+  }
+  {
+    json c = fp_aero_case();
+    c["aero"]["full_potential"]["relaxation"] = 1.5;
+    CHECK(error_of(c).field() == fp + "relaxation");
+  }
+  {
+    json c = fp_aero_case();
+    c["aero"]["drop_distance"] = -1.0;
+    CHECK(error_of(c).field() == "aero.drop_distance");
+  }
+  {
+    json c = fp_aero_case();
+    c["aero"]["pressure_kutta"] = true;
+    CHECK(error_of(c).field() == "aero.pressure_kutta");
+  }
+  {
+    json c = fp_aero_case();
+    c.erase("aircraft");
+    CHECK(test::thrown_by([&] { (void)parsed(c); }).field() == "aircraft");
+  }
+  {
+    json c = fp_aero_case();
+    c["aero"]["full_potential"]["max_outer_iterations"] = 2;  // the carriage loop cannot converge in 2
+    CHECK(error_of(c).field() == fp + "max_outer_iterations");
+  }
+}
+
+TEST_CASE("A short release with aero model \"full_potential\" and the held aero step runs to its end",
+          "[case_file][case_fp_aero][coarse_under_sanitizers]") {
+  json c = fp_aero_case();
+  c["aero"]["step"] = 0.005;
+  c["step_controller"]["dt"] = 2.5e-3;
+  c["termination"]["end_time"] = 0.015;
+  test::temp_dir dir;
+  const test::run_outcome r = test::run_in_process(dir.write("fp_aero.json", c.dump(2)), dir.path() / "out");
+  INFO(r.out << r.err);
+  CHECK(r.code == io::output::ok);
+}
+
+}  // namespace STORESEP_UNITY_ID
