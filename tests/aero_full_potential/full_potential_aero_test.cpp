@@ -317,12 +317,33 @@ TEST_CASE("fp_aero: 1 and 2 threads give the same bits; bad input is refused by 
   const full_potential_aero warned(aero::generic_store_geometry(), aero::generic_store_cg_station, 0.3, carriage,
                                    test::coarse_wlad(), fc, grid, budget);
   CHECK(warned.carriage_diagnostics().status == field_panel_status::iteration_budget);
-  // a query that stops on the budget: counted under warn, thrown under error
-  full_potential_aero::workspace wws = warned.make_workspace();
-  const aero_coefficients<double> cw = warned.coefficients(q, wws);
+  // a query that stops on its budget (2 outer iterations from the carriage G at a displaced
+  // pose: its first load change is ~1e-2): thrown under error, counted under warn
+  full_potential_aero_options query_budget = coarse_options();
+  query_budget.query_max_outer_iterations = 2;
+  const full_potential_aero strict(aero::generic_store_geometry(), aero::generic_store_cg_station, 0.3, carriage,
+                                   test::coarse_wlad(), fc, grid, query_budget);
+  CHECK(strict.carriage_diagnostics().status == field_panel_status::converged);
+  bool thrown = false;
+  try {
+    (void)strict.coefficients(load_query<double>{0.25, x, air, fc, store_mass()});
+  } catch (const full_potential_aero_error& e) {
+    thrown = e.status() == field_panel_status::iteration_budget && e.outer_iterations() == 2 && e.time() == 0.25;
+    INFO(e.what());
+    CHECK(std::string(e.what()).find("t = 0.25 s") != std::string::npos);
+  }
+  CHECK(thrown);
+  query_budget.unconverged = unconverged_policy::warn;
+  const full_potential_aero lenient(aero::generic_store_geometry(), aero::generic_store_cg_station, 0.3, carriage,
+                                    test::coarse_wlad(), fc, grid, query_budget);
+  full_potential_aero::workspace wws = lenient.make_workspace();
+  const aero_coefficients<double> cw = lenient.coefficients(q, wws);
   CHECK(std::isfinite(cw.CN));
-  if (wws.last.status == field_panel_status::iteration_budget) CHECK(warned.unconverged_queries() == 1);
-  CHECK(warned.queries() == 1);
+  CHECK(wws.last.status == field_panel_status::iteration_budget);
+  CHECK(lenient.unconverged_queries() == 1);
+  CHECK(lenient.queries() == 1);
+  const full_potential_aero lenient_copy = lenient;  // copies share the counters
+  CHECK(lenient_copy.unconverged_queries() == 1);
 }
 
 }  // namespace STORESEP_UNITY_ID

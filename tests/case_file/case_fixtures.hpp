@@ -97,6 +97,19 @@ inline io::case_file::case_spec coarse_for_sanitizers(io::case_file::case_spec s
 /// a refusal when the coupling has not converged by then. Other cases are returned unchanged;
 /// the spec's reading and writing are checked on the case as written.
 inline io::case_file::case_spec cheap_full_potential(io::case_file::case_spec s) {
+  if (auto* fa = std::get_if<io::case_file::full_potential_aero_spec>(&s.aero)) {
+    // Aero model "full_potential": the same, its box's spacing kept (the store path's box is
+    // shallow), coarse store and aircraft panels.
+    io::case_file::full_potential_spec fp = fa->full_potential_settings();
+    fp.max_outer_iterations = fp.max_outer_iterations < 4 ? fp.max_outer_iterations : 4;
+    fp.unconverged = io::case_file::full_potential_unconverged::warn;
+    fa->full_potential = fp;
+    fa->solver.paneling.surface = {4, 0};
+    fa->solver.paneling.body = {12, 8};
+    fa->solver.paneling.fins.chordwise = 2;
+    fa->solver.paneling.fins.spanwise = 1;
+    return s;
+  }
   auto* sb = std::get_if<io::case_file::slender_body_spec>(&s.aero);
   if (!sb || !sb->flowfield.uses_full_potential()) return s;
   io::case_file::flowfield_spec& f = sb->flowfield;

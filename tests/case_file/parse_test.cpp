@@ -25,8 +25,9 @@ std::filesystem::path case_dir() { return STORESEP_TEST_DATA_DIR; }
 /// (test::cheap_full_potential); the spec returned is the one read.
 loaded_case load_for_test(const std::filesystem::path& file) {
   case_spec spec = parse_case_file(file);
-  const bool full_potential = std::get_if<slender_body_spec>(&spec.aero) &&
-                              std::get<slender_body_spec>(spec.aero).flowfield.uses_full_potential();
+  const bool full_potential = (std::get_if<slender_body_spec>(&spec.aero) &&
+                               std::get<slender_body_spec>(spec.aero).flowfield.uses_full_potential()) ||
+                              std::holds_alternative<full_potential_aero_spec>(spec.aero);
   if (!test::coarse_under_sanitizers && !full_potential) return load_case_file(file);
   case_setup setup = build_case(test::coarse_for_sanitizers(test::cheap_full_potential(spec)));
   return loaded_case{file, std::move(spec), std::move(setup)};

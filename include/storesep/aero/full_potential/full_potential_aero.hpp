@@ -53,15 +53,27 @@
 /// (ξ = x_S/β), so a query must have the model's airspeed, Mach, α and β (`initialise` checks).
 ///
 /// Measured (tests/aero_full_potential/full_potential_aero_test.cpp, "[fp_aero]", Release, coarse
-/// WL/AD half wing + pylon and finned store, h 0.5 m):
-///  - linear limit (band.nonlinear = false): the coefficients equal panel_aero's bit for bit at
-///    carriage and at a displaced, rotated, moving pose, one outer iteration (asserted to 1e-10);
-///  - independent path: at carriage the store loads equal field_panel_solver on a panel_method of
-///    the merged mesh (one LU) within the loop's load tolerance (see the test for the figure);
-///  - M 0.6: the FP carriage loads against panel_aero's: the nonlinear correction (see the test);
-///  - warm start: a displaced pose from the carriage G meets the cold start within the load
-///    tolerance in fewer outer iterations (see the test for the counts).
-/// Benchmark figures: benchmarks/aero_full_potential_bench.cpp (if built; see its comment).
+/// WL/AD half wing + pylon and the finned store (test::coarse_paneling), the box around them and
+/// the store's path padded by 1 m, h 0.5 m; the whole tag 3.7 s):
+///  - linear limit (band.nonlinear = false): the coefficients equal panel_aero's at carriage and
+///    at a displaced, rotated, moving pose (asserted to 1e-10; they are the same bits), one outer
+///    iteration;
+///  - independent path: at carriage (M 0.6) the loop's store loads equal field_panel_solver on a
+///    panel_method of the merged mesh (one LU) to 5.8e-13 relative, both 9 outer iterations
+///    (asserted 1e-6: GMRES's 1e-12 against the LU; the loop's tolerance is 1e-4);
+///  - M 0.6 (max local Mach 0.66, subcritical): FP against panel_aero at carriage, CY −0.1486 /
+///    −0.1509, CN 0.8383 / 0.8374 (+0.11 %), Cl 0.0258 / 0.0259, Cm −1.1675 / −1.1662 (+0.11 %),
+///    Cn −0.1962 / −0.1874 (+4.7 %): the nonlinear correction, second order in the perturbation,
+///    is small on the normal force and pitching moment (asserted within 10 % and not equal), larger
+///    on the small side-plane loads;
+///  - warm start: at a displaced pose (0.3 m down, pitched 4.6°, yawed 1.7°, moving), 7 outer
+///    iterations from the carriage G against 9 from G = 0, loads within 8.1e-6 relative (asserted:
+///    fewer iterations, within 4 × the load tolerance);
+///  - 1 and 2 threads bit-identical (the carriage G and a query's coefficients).
+/// The example (examples/cases/generic_store_release_m06_fp_aero.json: 960 panels, 7,533 cells,
+/// 10 ms held aero step): the model 1.4 s (carriage 8 outer iterations), the 0.4 s release 68 s on
+/// 2 shared cores, the final attitude within 0.05° of the panel model's.
+/// Benchmark (benchmarks/aero_full_potential_aero_bench.cpp, the example's grid): see its comment.
 ///
 /// Not built: ∂φ/∂t (quasi-steady, as panel_aero); the field's own symmetry plane (the volume
 /// integral has no mirror, so a half-aircraft mesh is a half aircraft in free air); a box that
@@ -105,6 +117,9 @@ struct full_potential_aero_options {
   /// model (the constructor's airspeed, the store's S and L, its CG; the store's loads).
   field_panel_settings field{};
   unconverged_policy unconverged = unconverged_policy::error;
+  /// The queries' outer-iteration budget (0: field.max_outer_iterations, the carriage solve's):
+  /// a query starts from the carriage G, so it may be given fewer iterations than the cold start.
+  int query_max_outer_iterations = 0;
   /// Throws `invalid_input` naming `path`.<field>.
   STORESEP_DECL void validate(const std::string& path) const;
 };
@@ -202,9 +217,12 @@ class full_potential_aero {
 
   /// The coupled loop at a pose for an onset (its freestream the field's), from `initial_source`
   /// (null: G = 0, the cold start; queries pass `carriage_source()`), the blocks in `scratch`.
+  /// `max_outer_iterations` > 0 replaces the settings' budget (queries: the options'
+  /// query_max_outer_iterations).
   STORESEP_DECL field_panel_result solve_pose(const panel::store_pose& pose, const panel::onset_flow& onset,
                                               const Eigen::VectorXd* initial_source,
-                                              panel::aircraft_store_system::workspace& scratch) const;
+                                              panel::aircraft_store_system::workspace& scratch,
+                                              int max_outer_iterations = 0) const;
 
   /// Pressure coefficients of the store's panels (panel_aero.hpp step 3) from a combined solution.
   STORESEP_DECL void store_pressure(const panel::panel_solution& s, Eigen::VectorXd& cp) const;

@@ -42,6 +42,13 @@
 /// Measured (benchmarks/aero_panel_bench.cpp, WL/AD half wing + pylon 1,888 panels, finned store
 /// 1,152, M 0.6, 2 threads on a shared 2-core machine): see the figures of BM_PanelNewPose in
 /// the benchmark's comment; the cross-block fill (2 n_a n_s kernel evaluations) dominates.
+/// A solve at the pose the workspace's blocks were last filled for, by the same system, reuses
+/// them (`workspace::filled_by`, `filled_pose`): the full-potential loop (full_potential_aero.hpp)
+/// solves one pose once per outer iteration, so the cross blocks are filled once per pose.
+/// External velocity (`solve(pose, onset, added_velocity_A, ...)`): the volume sources' u_vol at
+/// the centroids of both sets, entering exactly as in panel_method::solve(onset, u_vol) (the
+/// same detail/solution.hpp functions per set; tests/aero_panel/moving_store_added_velocity_test.cpp
+/// against the merged panel_method, "[added_velocity]").
 /// Not supported: the pressure-Kutta iteration (`pressure_kutta` must be false).
 ///
 /// Immutable after construction: `solve` is const and thread-safe (the blocks of a pose are

@@ -17,6 +17,9 @@ STORESEP_DECL void full_potential_aero_options::validate(const std::string& path
   solver.validate(path);
   iteration.validate(path + ".iteration");
   field.validate(path + ".full_potential");
+  require(query_max_outer_iterations >= 0 && query_max_outer_iterations <= 1000,
+          path + ".full_potential.query_max_outer_iterations", query_max_outer_iterations,
+          "0 (the carriage solve's budget) to 1000 outer iterations");
 }
 
 namespace detail {
@@ -118,10 +121,12 @@ STORESEP_DECL full_potential_aero::full_potential_aero(geometry::store_geometry 
 STORESEP_DECL field_panel_result full_potential_aero::solve_pose(const panel::store_pose& pose,
                                                                  const panel::onset_flow& onset,
                                                                  const Eigen::VectorXd* initial_source,
-                                                                 panel::aircraft_store_system::workspace& scratch) const {
+                                                                 panel::aircraft_store_system::workspace& scratch,
+                                                                 int max_outer_iterations) const {
   const store_system_panels panels(*system_, pose, scratch);
   field_panel_settings s = field_;
   s.moment_reference_A = pose.cg_A;  // the store's loads about its CG (the loop's stopping test)
+  if (max_outer_iterations > 0) s.max_outer_iterations = max_outer_iterations;
   field_panel_solver solver(panels, placement_, box_, s);  // the band for this pose
   return solver.solve(onset, initial_source);
 }
@@ -154,7 +159,8 @@ STORESEP_DECL body_wrench<double> full_potential_aero::wrench(const load_query<d
               ", " + storesep::detail::to_text(sideslip_) + " rad)");
   const panel::detail::store_query_frame f = panel::detail::query_frame(carriage_, q);  // steps 1–2
   ++counters_->queries;
-  const field_panel_result r = solve_pose(f.pose, f.onset, &solution_->source, ws.system);
+  const field_panel_result r =
+      solve_pose(f.pose, f.onset, &solution_->source, ws.system, options_.query_max_outer_iterations);
   const field_panel_diagnostics& d = r.diagnostics;
   ws.last.status = d.status;
   ws.last.outer_iterations = d.outer_iterations;
