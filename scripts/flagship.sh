@@ -20,6 +20,9 @@
 #                                    full-potential flowfield (report 000, issue 11; through the
 #                                    grid), and fp_overlay.png: it beside the linear (lattice) release
 #   out/generic_store_release_m06_fp/  the same at M 0.6, and fp_overlay.png beside the M 0.6 lattice release
+#   out/generic_store_release_fp_synthesis/  M 0.95, report 000's data synthesis: the full-potential
+#                                    increments on the freestream anchor, the carriage anchor near
+#                                    carriage; fp_overlay.png beside the full-potential release
 # Installs what is missing, configures and builds the example programs in build/ (or
 # $STORESEP_BUILD_DIR); works from a fresh clone. The store and wing/pylon dimensions are
 # open-literature approximations (see the case files' notes).
@@ -64,13 +67,16 @@ outp="$here/out/generic_store_release_m06_panel"
 # runner refuses a coupling that does not converge (aero.flowfield.full_potential.unconverged
 # "error"); the run is stopped after STORESEP_FP_TIMEOUT seconds (default 1800). Either way the
 # script says so and goes on.
-# fp_release CASE OUT LINEAR_OUT MACH_TEXT: the full-potential release and its overlay on the linear one.
+# fp_release CASE OUT LINEAR_OUT MACH_TEXT [LABELS TITLE]: the full-potential release and its
+# overlay on the linear one (or on another release: LABELS and TITLE say which).
 fp_release() {
   local case_path="$1" outdir="$2" linear="$3" mach="$4"
+  local labels="${5:-lattice(linear) full-potential}"
+  local what="${6:-linear (vortex lattice) and full-potential flowfields}"
   if timeout "${STORESEP_FP_TIMEOUT:-1800}" "$build/examples/storesep_run" "$case_path" --out "$outdir"; then
     "$here/scripts/plot.sh" "$outdir"
-    gnuplot -e "files='$linear/trajectory.csv $outdir/trajectory.csv'; labels='lattice(linear) full-potential'; \
-out='$outdir/fp_overlay.png'; len='$len'; title='generic store release at M $mach: linear (vortex lattice) and full-potential flowfields'" \
+    gnuplot -e "files='$linear/trajectory.csv $outdir/trajectory.csv'; labels='$labels'; \
+out='$outdir/fp_overlay.png'; len='$len'; title='generic store release at M $mach: $what'" \
       "$here/examples/plots/overlay.gp"
     echo "flagship.sh: wrote $outdir/fp_overlay.png"
   else
@@ -79,3 +85,9 @@ out='$outdir/fp_overlay.png'; len='$len'; title='generic store release at M $mac
 }
 fp_release examples/cases/generic_store_release_fp.json "$here/out/generic_store_release_fp" "$out" 0.95
 fp_release examples/cases/generic_store_release_m06_fp.json "$here/out/generic_store_release_m06_fp" "$out06" 0.6
+# Report 000's data synthesis at M 0.95: the full-potential computation's interference increments
+# on the freestream anchor, the carriage anchor from report 003's numbers blended in near
+# carriage (the case's aero comments); overlaid on the full-potential release it starts from.
+fp_release examples/cases/generic_store_release_fp_synthesis.json "$here/out/generic_store_release_fp_synthesis" \
+  "$here/out/generic_store_release_fp" 0.95 "full-potential synthesis(carriage-anchor)" \
+  "full-potential flowfield alone and in report 000's data synthesis"

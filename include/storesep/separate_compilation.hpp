@@ -68,6 +68,8 @@
 #include "storesep/io/case_file/impl/build_slender_body.ipp"
 #include "storesep/io/case_file/impl/build_panel.ipp"
 #include "storesep/io/case_file/impl/build_full_potential.ipp"
+#include "storesep/io/case_file/impl/parse_synthesis.ipp"
+#include "storesep/io/case_file/impl/build_synthesis.ipp"
 #include "storesep/io/output/impl/csv_comments.ipp"
 #include "storesep/io/output/impl/interrupt.ipp"
 #include "storesep/io/output/impl/progress_line.ipp"

@@ -84,8 +84,16 @@ invalid_input thrown_by(F&& f) {
 /// a precomputed flowfield grid becomes the direct lattice field it interpolates. The grid's
 /// set-up (minutes under ASan at the flagship's 267,546 nodes) is checked by
 /// tests/aero_aircraft/flowfield_grid_test.cpp and tests/case_file/grid_trajectory_test.cpp.
+/// The slender body a case's aero model holds: the model itself, or a synthesis's computation
+/// (io/case_file/aero/synthesis.hpp), or null.
+inline io::case_file::slender_body_spec* slender_body_of(io::case_file::case_spec& s) {
+  if (auto* syn = std::get_if<io::case_file::synthesis_spec>(&s.aero))
+    return std::get_if<io::case_file::slender_body_spec>(&syn->computed.model);
+  return std::get_if<io::case_file::slender_body_spec>(&s.aero);
+}
+
 inline io::case_file::case_spec coarse_for_sanitizers(io::case_file::case_spec s) {
-  auto* sb = std::get_if<io::case_file::slender_body_spec>(&s.aero);
+  auto* sb = slender_body_of(s);
   if (coarse_under_sanitizers && sb && sb->flowfield.model == io::case_file::flowfield_kind::grid)
     sb->flowfield.model = io::case_file::flowfield_kind::vortex_lattice;
   return s;
@@ -95,9 +103,10 @@ inline io::case_file::case_spec coarse_for_sanitizers(io::case_file::case_spec s
 /// at a test's cost, for the tests that build every example case: evaluated directly (no grid),
 /// 1 m field cells, coarse aircraft panels, at most 4 outer iterations and a warning instead of
 /// a refusal when the coupling has not converged by then. Other cases are returned unchanged;
-/// the spec's reading and writing are checked on the case as written.
+/// the spec's reading and writing are checked on the case as written. A synthesis's computation
+/// (aero model "synthesis") is made cheap the same way.
 inline io::case_file::case_spec cheap_full_potential(io::case_file::case_spec s) {
-  auto* sb = std::get_if<io::case_file::slender_body_spec>(&s.aero);
+  auto* sb = slender_body_of(s);
   if (!sb || !sb->flowfield.uses_full_potential()) return s;
   io::case_file::flowfield_spec& f = sb->flowfield;
   f.model = io::case_file::flowfield_kind::full_potential;

@@ -66,6 +66,7 @@
 #include "storesep/io/case_file/policy_registry.hpp"
 #include "storesep/io/case_file/units_spec.hpp"
 #include "storesep/io/case_file/write.hpp"
+#include "storesep/io/case_file/aero/synthesis.hpp"
 #include "storesep/io/output/csv_comments.hpp"
 #include "storesep/io/output/interrupt.hpp"
 #include "storesep/io/output/loads_csv.hpp"

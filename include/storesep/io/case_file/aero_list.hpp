@@ -16,6 +16,7 @@
 #include "storesep/io/case_file/aero/panel.hpp"
 #include "storesep/io/case_file/aero/slender_body.hpp"
 #include "storesep/io/case_file/aero/stability_derivatives.hpp"
+#include "storesep/io/case_file/aero/synthesis.hpp"
 #include "storesep/io/case_file/policy_list.hpp"
 
 namespace storesep::io::case_file {
@@ -28,7 +29,8 @@ using aero_list = policy_list<
     named_policy<coefficient_history_model,   "coefficient_history",   "coefficients against time (CSV or inline)">,
     named_policy<grid_table_model,            "grid_table",            "coefficients on a grid of position, attitude, Mach (CSV or inline)">,
     named_policy<slender_body_model,          "slender_body",          "report 002's slender-body loads in the aircraft's flowfield">,
-    named_policy<panel_model,                 "panel",                 "3-D panel method: store and aircraft solved together, surface pressure on the store">>;
+    named_policy<panel_model,                 "panel",                 "3-D panel method: store and aircraft solved together, surface pressure on the store">,
+    named_policy<synthesis_model,             "synthesis",             "report 000's synthesis: tunnel data plus computed interference increments, tunnel data at carriage">>;
 // clang-format on
 
 /// A case's aero model: the spec of one entry of `aero_list` (the variant's index is the

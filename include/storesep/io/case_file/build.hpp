@@ -140,4 +140,5 @@ STORESEP_DECL loaded_case load_case_file(const std::filesystem::path& file);
 
 #if defined(STORESEP_HEADER_ONLY)
 #  include "storesep/io/case_file/impl/build.ipp"
+#  include "storesep/io/case_file/impl/build_synthesis.ipp"
 #endif

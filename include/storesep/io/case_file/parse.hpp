@@ -49,4 +49,5 @@ STORESEP_DECL case_spec parse_case_text(const std::string& text, const std::file
 #if defined(STORESEP_HEADER_ONLY)
 #  include "storesep/io/case_file/impl/parse.ipp"
 #  include "storesep/io/case_file/impl/parse_slender_body.ipp"
+#  include "storesep/io/case_file/impl/parse_synthesis.ipp"
 #endif
