@@ -54,7 +54,21 @@ std::vector<aero_spec> non_default_specs() {
   panel.solver.paneling.body = {30, 16};
   panel.solver.far_field_factor = 6.0;
   panel.cp = panel_cp_rule::linear;
-  return {no_aero_spec{}, constant, stability, history, grid, on_grid, in_freestream, panel};
+  synthesis_spec synthesis;  // report 000's data synthesis: four sources (tests/case_file/synthesis_case_test.cpp)
+  synthesis.blend_radius = 0.7;
+  stability_derivatives_spec tunnel = stability;
+  constant_aero_spec at_carriage = constant;
+  grid_table_spec computed = grid;
+  tunnel.damping.reset();  // a source takes none: rate damping goes around the synthesis
+  at_carriage.damping.reset();
+  computed.damping.reset();
+  computed.captive_trajectory = false;
+  synthesis.tunnel = {tunnel, synthesis_reference_spec{0.4, 0.7}};
+  synthesis.carriage = {at_carriage, std::nullopt};
+  synthesis.computed = {computed, std::nullopt};
+  synthesis.computed_freestream = synthesis_source{in_freestream, std::nullopt};
+  synthesis.damping = damping;
+  return {no_aero_spec{}, constant, stability, history, grid, on_grid, in_freestream, panel, synthesis};
 }
 
 json written(const aero_spec& s) {
