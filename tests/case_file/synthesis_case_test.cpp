@@ -188,6 +188,26 @@ TEST_CASE("The synthesis from a case file meets its stated anchors against the s
   }
 }
 
+TEST_CASE("A source's validity warning reaches the run through the synthesis", "[case_file][synthesis]") {
+  // The slender body in the vortex-lattice flowfield at M 0.95, above the configuration's
+  // estimated critical Mach: the computation warns (the run's `validity_warnings` hook), and so
+  // must the synthesis around it, once.
+  json c = store_case();
+  c["flight"]["airspeed"] = 293.004;
+  c["flight"]["mach"] = 0.95;
+  json m = c;
+  m["aero"] = {{"model", "slender_body"}, {"CA", 0.3}, {"flowfield", {{"model", "vortex_lattice"}}}};
+  c["aero"] = synthesis_aero(0.5);
+  c["aero"]["computed"] = m["aero"];
+  const built_model synth(c), cfd(m);
+  const run_context<double> ctx{synth.s.flight, synth.s.store, synth.s.carriage};
+  const std::vector<std::string> expected = hooks::validity_warnings(cfd.s.aero, ctx);
+  REQUIRE_FALSE(expected.empty());
+  CHECK_THAT(expected.front(), Contains("critical Mach"));
+  CHECK(hooks::validity_warnings(synth.s.aero, ctx) == expected);
+  CHECK(synth.s.warnings == cfd.s.warnings);  // the build's too (stderr and the summary)
+}
+
 TEST_CASE("A synthesis source on its own reference geometry is rescaled to the tunnel's",
           "[case_file][synthesis]") {
   // computed = computed_freestream (the slender body in the uniform flowfield, derived): the

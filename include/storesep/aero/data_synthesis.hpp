@@ -34,15 +34,17 @@
 /// isolated store, read at the same α, β as `Tunnel`), `Carriage`. Each may have its own
 /// reference geometry; coefficients are rescaled to the tunnel's: forces by S_src/S, moments
 /// by S_src L_src/(S L). Every hook is forwarded to every source (`initialise`,
-/// `on_step_accepted`, `serialize_state`; events numbered tunnel, cfd, cfd_freestream, carriage
-/// in turn).
+/// `on_step_accepted`, `serialize_state`, `validity_warnings`; events numbered tunnel, cfd,
+/// cfd_freestream, carriage in turn).
 /// Rate damping, if wanted, goes around the synthesis (`with_rate_damping`), once.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "storesep/aero/concepts.hpp"
 #include "storesep/core/policy_hooks.hpp"
@@ -106,6 +108,20 @@ class data_synthesis {
     hooks::initialise(cfd_, ctx);
     hooks::initialise(cfd_free_, ctx);
     hooks::initialise(carriage_, ctx);
+  }
+  /// The sources' validity warnings (tunnel, cfd, cfd_freestream, carriage in turn; a text two
+  /// sources give is given once), so that a source's warning is not lost inside the synthesis.
+  std::vector<std::string> validity_warnings(const run_context<Scalar>& ctx) const {
+    std::vector<std::string> out;
+    const auto add = [&](std::vector<std::string> w) {
+      for (std::string& s : w)
+        if (std::find(out.begin(), out.end(), s) == out.end()) out.push_back(std::move(s));
+    };
+    add(hooks::validity_warnings(tunnel_, ctx));
+    add(hooks::validity_warnings(cfd_, ctx));
+    add(hooks::validity_warnings(cfd_free_, ctx));
+    add(hooks::validity_warnings(carriage_, ctx));
+    return out;
   }
   /// The CG position the blend radius is measured from (default: W's origin).
   void set_carriage_position(const Eigen::Vector3d& p_W) { p_carriage_W_ = p_W; }
