@@ -31,7 +31,9 @@
 ///   ("aero.computed.flowfield.spacing"). A source takes no "damping" (nor a captive-trajectory
 ///   grid): rate damping goes once, around the synthesis (`"damping"` here, as data_synthesis.hpp
 ///   says). The slender body's own rotation terms cancel in C_computed − C_computed_freestream
-///   at equal rates.
+///   at equal rates (exactly where they are linear; to first order with the viscous crossflow),
+///   so the synthesis's damping is the tunnel source's: with tunnel tables (no rate terms) give
+///   `"damping"` here, or the synthesised store has none.
 /// - `"reference": {"area", "length"}` of a source: the reference its coefficients are given on
 ///   (absent: the store's, `store.reference`); data_synthesis rescales every source to the
 ///   tunnel's, and the synthesis reports on the tunnel's.
@@ -39,8 +41,14 @@
 ///   synthesis would never be reached: a slip of units, not a choice).
 /// - A synthesis inside a synthesis is refused (the message names the key); so are the sources
 ///   that are not functions of the pose ("none", "coefficient_history").
-/// What is measured: tests/case_file/synthesis_case_test.cpp ("[synthesis]"): the composition
-/// against the four sources built alone, the refusals, a trajectory run and the round trip.
+/// What is measured: tests/case_file/synthesis_case_test.cpp ("[synthesis]", about 1 s in
+/// Release): the composition against the four sources built alone (the slender body in the
+/// coupled full-potential field; C_carriage exactly at carriage, the parallelogram for r ≥ D and
+/// the half blend at r = D/√2 to 1e-12), a rescaled source, a source's validity warning carried
+/// through, the refusals, a trajectory run and the round trip;
+/// examples/cases/generic_store_release_fp_synthesis.json's figures are in examples/cases/README.md.
+/// Not built: a derived freestream for the panel model or a grid table (give it); a source's
+/// message keeps its key, value and expectation under the slot's key but loses its hint.
 /// Built by impl/build_synthesis.ipp; read by impl/parse_synthesis.ipp.
 
 #include <cmath>
