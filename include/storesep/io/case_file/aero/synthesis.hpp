@@ -33,7 +33,8 @@
 ///   says). The slender body's own rotation terms cancel in C_computed − C_computed_freestream
 ///   at equal rates (exactly where they are linear; to first order with the viscous crossflow),
 ///   so the synthesis's damping is the tunnel source's: with tunnel tables (no rate terms) give
-///   `"damping"` here, or the synthesised store has none.
+///   `"damping"` here, or the synthesised store has none. Inside D the sources' rate terms are
+///   blended like the rest: at carriage the store has the carriage source's (none for a constant).
 /// - `"reference": {"area", "length"}` of a source: the reference its coefficients are given on
 ///   (absent: the store's, `store.reference`); data_synthesis rescales every source to the
 ///   tunnel's, and the synthesis reports on the tunnel's.
