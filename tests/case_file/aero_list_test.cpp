@@ -62,7 +62,21 @@ std::vector<aero_spec> non_default_specs() {
   fp.full_potential = full_potential_spec{};
   fp.full_potential->spacing = 0.5;
   fp.full_potential->unconverged = full_potential_unconverged::warn;
-  return {no_aero_spec{}, constant, stability, history, grid, on_grid, in_freestream, panel, fp};
+  synthesis_spec synthesis;  // report 000's data synthesis: four sources (tests/case_file/synthesis_case_test.cpp)
+  synthesis.blend_radius = 0.7;
+  stability_derivatives_spec tunnel = stability;
+  constant_aero_spec at_carriage = constant;
+  grid_table_spec computed = grid;
+  tunnel.damping.reset();  // a source takes none: rate damping goes around the synthesis
+  at_carriage.damping.reset();
+  computed.damping.reset();
+  computed.captive_trajectory = false;
+  synthesis.tunnel = {tunnel, synthesis_reference_spec{0.4, 0.7}};
+  synthesis.carriage = {at_carriage, std::nullopt};
+  synthesis.computed = {computed, std::nullopt};
+  synthesis.computed_freestream = synthesis_source{in_freestream, std::nullopt};
+  synthesis.damping = damping;
+  return {no_aero_spec{}, constant, stability, history, grid, on_grid, in_freestream, panel, fp, synthesis};
 }
 
 json written(const aero_spec& s) {
