@@ -6,10 +6,25 @@
 //   BM_FpAeroCarriageCold   the coupled loop at carriage from G = 0 (the pose's blocks filled
 //                           again each time: a fresh pose);
 //   BM_FpAeroNewPose        a query at a new pose (0.3 m down, pitched, moving) from the carriage
-//                           G: the pose's blocks, the band, the loop, the loads.
+//                           G: the pose's blocks, the band, the loop, the loads;
+//   /0 the example's grid, /1 (and BM_FpAeroFineSetup) the goal's size: the default paneling and
+//   0.25 m stretched cells.
 // Threads: the case's (all cores); results are bit-identical for any count.
 // Goals (the issue): <= 60 s for the carriage at ~3,000 panels / 2e5 cells, <= 2 s a new pose.
-// Measured: see the figures in full_potential_aero.hpp's file comment ("Benchmark").
+// Measured (Release, the shared 2-core build machine, load ~1.3, 2026-12-18, fpaero helper; one
+// iteration each, wall):
+//   example grid (960 panels, 7,533 cells):  setup 0.88 s, carriage cold 0.79 s (8 outer
+//     iterations), new pose 0.67 s (7 outer iterations from the carriage G);
+//   goal size (2,424 panels, 59,292 cells at 0.25 m): setup 6.8 s, carriage cold 5.95 s (8),
+//     new pose 6.4 s (10 outer iterations from the carriage G).
+// Against the goals (<= 60 s carriage at ~3,000 panels / 2e5 cells, <= 2 s a new pose): the
+// carriage at 2,424 panels / 5.9e4 cells is 6 s (the cells cost about linearly: ~20 s expected
+// at 2e5, inside the goal); a new pose is 3.2x over its 2 s. perf (new pose, goal size): 45 % is
+// the panels' potential at the field's Dirichlet points (field_panel_solver::total_potentials,
+// the direct sum over every panel per point and outer iteration: potential_at, log, atan),
+// 18 % the band's solve (IncompleteCholesky, CG), 10 % volume_integral::potentials_at (u_vol at
+// the centroids). A cluster far field for the potential (cluster_field.hpp has velocities only)
+// is the next step.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -52,6 +67,23 @@ const fp::full_potential_aero& model() {
   return *m;
 }
 
+/// The example at the goal's size: the default paneling (body 40 x 24, surfaces 12 chordwise,
+/// fins 6 x 4: about 3,000 panels with both wing sides) and 0.25 m stretched cells.
+io::case_file::case_spec fine_spec() {
+  io::case_file::case_spec c = the_case().spec;
+  auto& a = std::get<io::case_file::full_potential_aero_spec>(c.aero);
+  a.solver.paneling = {};
+  io::case_file::full_potential_spec fs = a.full_potential_settings();
+  fs.spacing = 0.25;
+  a.full_potential = fs;
+  return c;
+}
+const fp::full_potential_aero& fine_model() {
+  static const std::shared_ptr<const fp::full_potential_aero> m =
+      io::case_file::make_full_potential_aero(fine_spec(), the_case().flight);
+  return *m;
+}
+
 void counters(benchmark::State& state, const fp::full_potential_aero& m) {
   state.counters["panels"] = static_cast<double>(m.system().aircraft_panels() + m.system().store_panels());
   state.counters["cells"] = static_cast<double>(m.box().grid().cell_count());
@@ -66,8 +98,19 @@ void BM_FpAeroSetup(benchmark::State& state) {
 }
 BENCHMARK(BM_FpAeroSetup)->Unit(benchmark::kSecond)->Iterations(1);
 
+void BM_FpAeroFineSetup(benchmark::State& state) {
+  for (auto _ : state) {
+    const auto m = io::case_file::make_full_potential_aero(fine_spec(), the_case().flight);
+    state.counters["outer_iterations"] = m->carriage_diagnostics().outer_iterations;
+    counters(state, *m);
+  }
+}
+BENCHMARK(BM_FpAeroFineSetup)->Unit(benchmark::kSecond)->Iterations(1);
+
+const fp::full_potential_aero& model_of(int fine) { return fine ? fine_model() : model(); }
+
 void BM_FpAeroCarriageCold(benchmark::State& state) {
-  const fp::full_potential_aero& m = model();
+  const fp::full_potential_aero& m = model_of(static_cast<int>(state.range(0)));
   aero::panel::onset_flow onset;
   const flight_condition<double>& f = the_case().flight;
   onset.freestream_A = aero::freestream_in_aircraft_axes(f.airspeed, f.angle_of_attack, f.sideslip);
@@ -83,10 +126,10 @@ void BM_FpAeroCarriageCold(benchmark::State& state) {
   state.counters["outer_iterations"] = iterations;
   counters(state, m);
 }
-BENCHMARK(BM_FpAeroCarriageCold)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FpAeroCarriageCold)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_FpAeroNewPose(benchmark::State& state) {
-  const fp::full_potential_aero& m = model();
+  const fp::full_potential_aero& m = model_of(static_cast<int>(state.range(0)));
   rigid_body_state<double> x;
   x.p_WB_W = Eigen::Vector3d(-0.05, 0.0, 0.3);
   x.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(-0.08, Eigen::Vector3d::UnitY()));
@@ -106,6 +149,6 @@ void BM_FpAeroNewPose(benchmark::State& state) {
   state.counters["outer_iterations"] = ws.last.outer_iterations;
   counters(state, m);
 }
-BENCHMARK(BM_FpAeroNewPose)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FpAeroNewPose)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -73,7 +73,11 @@
 /// The example (examples/cases/generic_store_release_m06_fp_aero.json: 960 panels, 7,533 cells,
 /// 10 ms held aero step): the model 1.4 s (carriage 8 outer iterations), the 0.4 s release 68 s on
 /// 2 shared cores, the final attitude within 0.05° of the panel model's.
-/// Benchmark (benchmarks/aero_full_potential_aero_bench.cpp, the example's grid): see its comment.
+/// Benchmark (benchmarks/aero_full_potential_aero_bench.cpp, Release, 2 shared cores): the example's
+/// grid: carriage cold 0.79 s, new pose 0.67 s; at 2,424 panels / 59,292 cells: carriage cold
+/// 5.95 s (8 outer iterations; the goal ≤ 60 s at ~3,000 panels / 2e5 cells), new pose 6.4 s
+/// (10 outer iterations; the goal ≤ 2 s: 3.2× over, 45 % of it the panels' potential at the
+/// field's Dirichlet points, a direct sum per outer iteration; see the benchmark's comment).
 ///
 /// Not built: ∂φ/∂t (quasi-steady, as panel_aero); the field's own symmetry plane (the volume
 /// integral has no mirror, so a half-aircraft mesh is a half aircraft in free air); a box that
