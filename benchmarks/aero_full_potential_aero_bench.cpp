@@ -38,6 +38,8 @@
 #include "storesep/io/case_file/parse.hpp"
 
 namespace {
+// Its own namespace: the unoptimised check compiles every benchmark file as one unity unit.
+namespace fp_aero_bench {
 
 using namespace storesep;
 namespace fp = storesep::aero::full_potential;
@@ -151,4 +153,5 @@ void BM_FpAeroNewPose(benchmark::State& state) {
 }
 BENCHMARK(BM_FpAeroNewPose)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+}  // namespace fp_aero_bench
 }  // namespace
