@@ -90,6 +90,26 @@
 /// Shock diagnostics: shock_diagnostics.hpp (`shock_diagnostics(const band_field&)`: the unknown
 /// cells as control volumes, field_solver's definition of the shock Mach and the P4 warning).
 ///
+/// Unsteady (issue 11 stage 3; report 000 eqs. 2 and 13; `set_unsteady`, default absent: every
+/// steady result is unchanged bit for bit). With the previous accepted field Φ^{n−1}, ρ^{n−1}
+/// per cell and the step Δτ = V∞ Δt (time in metres of travel at U∞ = 1), Φ_t = (Φ − Φ^{n−1})/Δτ
+/// enters the density, ρ = [1 + (γ−1)/2 M∞² (1 − |∇Φ|² − 2 Φ_t)]^{1/(γ−1)} (eq. 2; a face takes the
+/// mean Φ_t of its unknown cells, as its tangential velocity), and the mass equation of a cell
+/// gains V (ρ − ρ^{n−1})/Δτ (eq. 13's −D₀ ∂ρ/∂t) with ρ the cell-centred density. DECISION:
+/// first-order backward differences (BDF1), report 000's own ("∂ρ/∂t is obtained by first-order
+/// backward time-differencing"): one previous state to carry (the restart's size), and a cell
+/// the moving store uncovers has no Φ^{n−2}; BDF2 (the design brief's) is not built. A cell
+/// with no previous value (NaN: it was in the band or inside a body) takes Φ_t = 0 and
+/// ∂ρ/∂t = 0. The Picard operator gains the diagonal V M∞² ρ/(a² Δτ²) (the exact ∂R/∂Φ of the
+/// ∂ρ/∂t term through Φ_t; it keeps the operator positive definite); G_nl = L_PG(Φ) − L_FP(Φ) −
+/// ∂ρ/∂τ, so every unsteady term reaches the panels through the volume sources (report 000:
+/// G = G_steady + G_transient). In the linear limit (`nonlinear` = false) the unsteady input is
+/// ignored (ρ ≡ κ, G ≡ 0: the steady PG panels). Measured (tests/aero_full_potential/
+/// unsteady_test.cpp, "[fp_unsteady]"): G of a Gaussian bump translating at s = −0.25 (M 0.5)
+/// against the closed form ρ[∇²φ − (M²/a²)(∇Φ − s e_x)·H(∇Φ − s e_x)] (a² with Φ_t = −s φ_x:
+/// the relative velocity appears, Galilean invariance): see the test for the figures; the steady
+/// limit (Φ^{n−1} = Φ, ρ^{n−1} = ρ) gives the steady G and the steady solve.
+///
 /// Not built: symmetry planes (refused), parallel loops (`threads` is accepted and unused: every
 /// result is the serial one).
 ///
@@ -200,6 +220,13 @@ struct band_field_diagnostics {
   std::string newton_status;     ///< newton_krylov's status (empty: Picard, or Picard's divergence)
 };
 
+/// The previous accepted field for the unsteady terms (the file comment, "Unsteady").
+struct band_unsteady_input {
+  double time_step = 0.0;              ///< Δτ = V∞ Δt [m] (freestream units)
+  Eigen::VectorXd previous_potential;  ///< Φ^{n−1} per box cell (NaN: none there, Φ_t = 0)
+  Eigen::VectorXd previous_density;    ///< ρ^{n−1} per box cell (NaN: none there, ∂ρ/∂t = 0)
+};
+
 /// Net mass outflow through a closed surface of faces, and its inflow alone (its scale).
 struct band_mass_balance {
   double net = 0.0, inflow = 0.0;
@@ -234,6 +261,11 @@ class band_field {
   /// Φ of the unknown cells from a per-cell field (box layout; other cells ignored): a smooth
   /// start, or a prescribed field for the operators below. Needs the Dirichlet values first.
   STORESEP_DECL void set_unknown_potentials(const Eigen::VectorXd& cell_potential);
+  /// The unsteady terms from the previous accepted field (the file comment, "Unsteady"); kept
+  /// for every later evaluation. @throws invalid_input on a step that is not positive and
+  /// finite, or a vector that is not one value per box cell.
+  STORESEP_DECL void set_unsteady(const band_unsteady_input& input);
+  bool unsteady() const { return unsteady_; }
   /// The nonlinear finite-volume solve on the unknowns (Picard, the settings' stop).
   STORESEP_DECL band_field_diagnostics solve();
 
@@ -254,6 +286,10 @@ class band_field {
   int band_count() const { return band_count_; }
   /// Φ per box cell: the unknowns' and the Dirichlet cells' values, NaN at interior cells.
   STORESEP_DECL Eigen::VectorXd cell_potential() const;
+  /// The cell-centred density per box cell (eq. 2 with Φ_t when unsteady, from the centred
+  /// velocity; κ-free: 1 in the linear limit), NaN off the unknown cells.
+  STORESEP_DECL Eigen::VectorXd cell_density() const;
+  bool has_values() const { return has_values_; }
   /// Centred velocity of an unknown cell (freestream units); NaN at other cells.
   STORESEP_DECL Eigen::Vector3d velocity(int cell) const;
   /// The net residual of the current field (net mass outflow per unknown cell [m²], unknown order).
@@ -305,6 +341,12 @@ class band_field {
   std::vector<Eigen::Vector3d> velocity_;
   double reference_residual_ = 1.0;
   bool has_values_ = false;
+  // The unsteady terms (set_unsteady): per unknown, Φ^{n−1} and ρ^{n−1} (NaN: none), and the
+  // current Φ_t and cell density.
+  bool unsteady_ = false;
+  double time_step_ = 0.0;
+  Eigen::VectorXd previous_phi_, previous_rho_;
+  std::vector<double> phi_t_, cell_rho_;
 };
 
 }  // namespace storesep::aero::full_potential

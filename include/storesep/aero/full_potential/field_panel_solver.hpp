@@ -68,8 +68,12 @@
 /// grid). Warm start: `solve(initial_source)` starts the loop from a given G instead of 0 (its
 /// cell potential computed first); everything else is the loop above.
 ///
-/// Not built: symmetry planes (the volume integral has no mirror: refused), an unsteady store
-/// (stage 3), the field as an AircraftFlowfield (the products are here for it).
+/// Unsteady (stage 3, `set_unsteady`): the band's ∂Φ/∂t and ∂ρ/∂t terms (band_field.hpp,
+/// "Unsteady") enter G_nl, so the panels keep the steady PG operator of the aircraft frame and
+/// the loop is unchanged; each result carries its last field Φ and ρ (the next step's input).
+///
+/// Not built: symmetry planes (the volume integral has no mirror: refused), the field as an
+/// AircraftFlowfield (the products are here for it).
 ///
 /// Measured (tests/aero_full_potential/field_panel_test.cpp, "[field_panel]", Release):
 ///  - linear limit: G ≡ 0, loads and μ equal to `solve(onset)` bit for bit, one iteration; the
@@ -158,6 +162,9 @@ struct field_panel_result {
   Eigen::VectorXd source;         ///< G per box cell (the relaxed one the last panel solve saw) [1/m]
   Eigen::VectorXd volume_potential;  ///< φ_vol per box cell [m]
   Eigen::Matrix3Xd added_velocity_A;  ///< u_vol at the centroids [m/s]
+  /// The last field solve's Φ and cell density per box cell (band_field::cell_potential and
+  /// cell_density; NaN off its cells; empty when no field solve ran): the next step's unsteady input.
+  Eigen::VectorXd field_potential, field_density;
   field_panel_diagnostics diagnostics;
 };
 
@@ -265,6 +272,16 @@ class field_panel_solver {
   /// The loop for `onset` (its freestream must be the field's, airspeed × the placement's x_S;
   /// the store's velocity and rate may be set), from `initial_source` (null: G = 0).
   STORESEP_DECL field_panel_result solve(const panel::onset_flow& onset, const Eigen::VectorXd* initial_source);
+
+  /// One panel solve for `onset` with a given source G and its cell potential φ_vol (no field
+  /// solve, no loop): the loop's first panel solve from that G (the time-accurate queries of
+  /// full_potential_aero: the field frozen at the last accepted step). Status converged, one
+  /// outer iteration; field_potential / field_density empty.
+  STORESEP_DECL field_panel_result solve_panels(const panel::onset_flow& onset, const Eigen::VectorXd& source,
+                                                const Eigen::VectorXd& volume_potential);
+  /// The field's unsteady terms from the previous accepted field (band_field::set_unsteady, issue
+  /// 11 stage 3): every later solve() includes them in G_nl; the panels stay the steady PG operator.
+  STORESEP_DECL void set_unsteady(const band_unsteady_input& input);
 
   /// Φ = x_S + φ_panels/V∞ + φ_vol at points of S inside the box (the Dirichlet formula), for a
   /// panel solution and a source G with its cell potential.

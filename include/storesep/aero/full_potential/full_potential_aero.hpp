@@ -75,13 +75,45 @@
 /// 2 shared cores, the final attitude within 0.05° of the panel model's.
 /// Benchmark (benchmarks/aero_full_potential_aero_bench.cpp, the example's grid): see its comment.
 ///
-/// Not built: ∂φ/∂t (quasi-steady, as panel_aero); the field's own symmetry plane (the volume
+/// Time-accurate mode (issue 11 stage 3, `time_accurate: true`; default false: the quasi-steady
+/// model above, its bits unchanged; report 000 eqs. 2, 8, 13). DECISION — the panels stay the
+/// steady Prandtl–Glauert operator of the aircraft frame A, and every unsteady term of the field
+/// equation goes into the field sources G (report 000: G = G_steady + G_transient): the band's
+/// density with ∂Φ/∂t and the mass equation's ∂ρ/∂t (band_field.hpp "Unsteady"), first-order
+/// backward differences (BDF1, report 000's; why not BDF2: band_field.hpp) over the aero step,
+/// from the previous accepted field Φ^{n−1}, ρ^{n−1}. The store panels' Cp takes the unsteady
+/// Bernoulli term in the store frame: ∂φ/∂t|_A = dμ/dt|_B − v_s·∇φ, and the quasi-steady Cp of
+/// step 5 (the velocity relative to the moving surface) already holds −v_s·∇φ, so the bracket
+/// loses 2 (dμ/dt|_B)/V∞² (closed panels; a store panel is the same body point at every step, so
+/// dμ/dt|_B = (μ^n − μ^{n−1})/Δt). The engine rules (simulator/system.hpp, held_aero_step.hpp):
+///  - `on_step_accepted(t, x)` advances the field when the aero step (`time_step`, 0: every
+///    accepted step) is due: the coupled loop at the accepted pose and onset with the unsteady
+///    input over Δt = t − t_n, warm-started from the committed G, then commits G, φ_vol, Φ, ρ, μ
+///    and dμ/dt (this trajectory's `time_accurate_state`, `committed()`);
+///  - a query (every trial stage included) reads the committed state and never writes it: one
+///    panel solve at the query's pose and onset (eq. 8 exact) with the committed G (the field
+///    frozen at t_n, `solve_frozen`), and dμ/dt the committed one — ∂φ/∂t lags by one aero step
+///    (the design brief §5 stage 3). So a query costs one panel solve, not a loop;
+///  - `serialize_state` carries the committed state (4 vectors per box cell, 2 per store panel,
+///    as hexadecimal doubles: a restart is bit-identical); `initialise` resets it to the carriage
+///    solve at the run's start time (the store at rest at carriage: Φ^{n−1} the carriage field).
+/// The model then holds one trajectory's state (one per simulator, which holds it by value);
+/// copies share the factorised system, the box and the carriage solve.
+/// Measured (tests/aero_full_potential/unsteady_test.cpp, "[fp_unsteady]"): see that file's
+/// printed lines (the steady limit at carriage, the dropping store's unsteady increment, the
+/// restart and the thread count).
+///
+/// Not built: in the time-accurate mode, the Galilean check (a store translating through still
+/// air gives the fixed store's loads; the brief's test b), the unsteady term on thin store
+/// sheets' ΔCp, a shed (time-stepping) wake, BDF2; the field's own symmetry plane (the volume
 /// integral has no mirror, so a half-aircraft mesh is a half aircraft in free air); a box that
-/// moves with the store; warm starts from the previous query (see the decision).
+/// moves with the store; warm starts from the previous query in the quasi-steady mode (see the
+/// decision).
 
 #include <Eigen/Core>
 
 #include <atomic>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -97,6 +129,7 @@
 #include "storesep/aero/panel/panel_aero.hpp"
 #include "storesep/core/config.hpp"
 #include "storesep/core/error.hpp"
+#include "storesep/core/restart_archive.hpp"
 #include "storesep/geometry/store_geometry.hpp"
 #include "storesep/loads/aero_coefficients.hpp"
 #include "storesep/loads/load_query.hpp"
@@ -120,6 +153,12 @@ struct full_potential_aero_options {
   /// The queries' outer-iteration budget (0: field.max_outer_iterations, the carriage solve's):
   /// a query starts from the carriage G, so it may be given fewer iterations than the cold start.
   int query_max_outer_iterations = 0;
+  /// The unsteady mode (issue 11 stage 3; the file comment, "Time-accurate mode"); false: the
+  /// quasi-steady, history-free model (today's bits).
+  bool time_accurate = false;
+  /// Time-accurate mode: the field advances at the first accepted step at or after t_n + this
+  /// [s] (0: every accepted step); the queries between read the committed field.
+  double time_step = 0.0;
   /// Throws `invalid_input` naming `path`.<field>.
   STORESEP_DECL void validate(const std::string& path) const;
 };
@@ -193,8 +232,27 @@ class full_potential_aero {
 
   reference_geometry<double> reference() const { return {reference_area_, reference_length_}; }
 
-  /// Hook: the flight is the field's (Mach, airspeed, α, β), the query's CG is the mesh's.
-  STORESEP_DECL void initialise(const run_context<double>& ctx) const;
+  /// Hook: the flight is the field's (Mach, airspeed, α, β), the query's CG is the mesh's; the
+  /// time-accurate state restarts from the carriage field at ctx.start_time.
+  STORESEP_DECL void initialise(const run_context<double>& ctx);
+  /// Hook (time-accurate mode; nothing otherwise): advances the field to the accepted (t, x) —
+  /// the coupled loop with the unsteady terms from the committed field over Δt = t − t_n — and
+  /// commits it (G, φ_vol, the field's Φ and ρ, the store's μ and dμ/dt|_B). Throws
+  /// full_potential_aero_error on a failed loop (the statuses).
+  STORESEP_DECL void on_step_accepted(double t, const rigid_body_state<double>& x);
+  /// Hook: the committed time-accurate state (nothing in the quasi-steady mode).
+  STORESEP_DECL void serialize_state(io::restart_archive& ar);
+
+  /// The committed state of the time-accurate mode (this trajectory's; the carriage field until
+  /// the first accepted step). `t` is NaN before `initialise`.
+  struct time_accurate_state {
+    double t = std::numeric_limits<double>::quiet_NaN();
+    Eigen::VectorXd source, volume_potential;          ///< G [1/m] and φ_vol [m] per box cell
+    Eigen::VectorXd field_potential, field_density;    ///< the field's Φ, ρ per box cell (NaN: none)
+    Eigen::VectorXd mu, mu_rate;                        ///< the store panels' μ [m²/s], dμ/dt|_B [m²/s²]
+    long steps = 0;                                     ///< accepted steps committed since initialise
+  };
+  const time_accurate_state& committed() const { return state_; }
   /// Hook: the run's validity warnings (see the file comment).
   STORESEP_DECL std::vector<std::string> validity_warnings(const run_context<double>& ctx) const;
 
@@ -218,11 +276,20 @@ class full_potential_aero {
   /// The coupled loop at a pose for an onset (its freestream the field's), from `initial_source`
   /// (null: G = 0, the cold start; queries pass `carriage_source()`), the blocks in `scratch`.
   /// `max_outer_iterations` > 0 replaces the settings' budget (queries: the options'
-  /// query_max_outer_iterations).
+  /// query_max_outer_iterations). `unsteady` (stage 3, not null): the field's ∂Φ/∂t, ∂ρ/∂t terms
+  /// from the previous accepted field (field_panel_solver::set_unsteady; the result's
+  /// field_potential / field_density are the next step's input); null: quasi-steady, today's bits.
   STORESEP_DECL field_panel_result solve_pose(const panel::store_pose& pose, const panel::onset_flow& onset,
                                               const Eigen::VectorXd* initial_source,
                                               panel::aircraft_store_system::workspace& scratch,
-                                              int max_outer_iterations = 0) const;
+                                              int max_outer_iterations = 0,
+                                              const band_unsteady_input* unsteady = nullptr) const;
+
+  /// The panel solve at a pose with a given (frozen) field source G and its φ_vol: the
+  /// time-accurate query (field_panel_solver::solve_panels).
+  STORESEP_DECL field_panel_result solve_frozen(const panel::store_pose& pose, const panel::onset_flow& onset,
+                                                const Eigen::VectorXd& source, const Eigen::VectorXd& volume_potential,
+                                                panel::aircraft_store_system::workspace& scratch) const;
 
   /// Pressure coefficients of the store's panels (panel_aero.hpp step 3) from a combined solution.
   STORESEP_DECL void store_pressure(const panel::panel_solution& s, Eigen::VectorXd& cp) const;
@@ -261,7 +328,7 @@ class full_potential_aero {
     std::atomic<long> queries{0}, unconverged{0};
   };
   struct carriage_solution {
-    Eigen::VectorXd source;
+    Eigen::VectorXd source, volume_potential, field_potential, field_density, mu;
     field_panel_diagnostics diagnostics;
     std::array<double, 6> loads{};
   };
@@ -283,6 +350,13 @@ class full_potential_aero {
   std::shared_ptr<const panel::detail::store_panel_geometry> loads_;
   std::shared_ptr<const carriage_solution> solution_;
   std::shared_ptr<counters> counters_ = std::make_shared<counters>();
+  // The time-accurate mode's trajectory state (committed in on_step_accepted only).
+  STORESEP_DECL void reset_state(double t);
+  time_accurate_state state_;
+  std::vector<bool> thin_store_panel_;  ///< store panels of thin sheets (no dμ/dt term in their ΔCp)
+  std::optional<flight_condition<double>> flight_;  ///< from initialise
+  std::optional<mass_properties<double>> store_;
+  panel::aircraft_store_system::workspace commit_scratch_;
 };
 
 static_assert(AeroModel<full_potential_aero, double>);

@@ -290,6 +290,18 @@ STORESEP_DECL void band_field::evaluate() {
     velocity_[static_cast<std::size_t>(a)] = v;
     mach2_[static_cast<std::size_t>(a)] = gas_.local_mach_squared(v.squaredNorm());
   }
+  const bool unsteady = unsteady_ && s_.nonlinear;
+  if (unsteady) {  // Φ_t (BDF1) and the cell density of eq. 2 (the file comment, "Unsteady")
+    phi_t_.assign(static_cast<std::size_t>(nu), 0.0);
+    cell_rho_.assign(static_cast<std::size_t>(nu), 0.0);
+    for (int a = 0; a < nu; ++a) {
+      const std::size_t u = static_cast<std::size_t>(a);
+      if (std::isfinite(previous_phi_[a])) phi_t_[u] = (phi_[a] - previous_phi_[a]) / time_step_;
+      const double q2 = velocity_[u].squaredNorm() + 2.0 * phi_t_[u];
+      cell_rho_[u] = gas_.density(q2);
+      mach2_[u] = s_.mach * s_.mach * velocity_[u].squaredNorm() / gas_.sound_speed_squared(q2);
+    }
+  }
   rho_.resize(faces_.size());
   if (!s_.nonlinear) {  // the linear limit: the operator is L_PG
     for (std::size_t q = 0; q < faces_.size(); ++q) rho_[q] = faces_[q].kappa;
@@ -308,6 +320,16 @@ STORESEP_DECL void band_field::evaluate() {
           }
         const double vt = sum / count;
         q2 += vt * vt;
+      }
+      if (unsteady) {  // the face's Φ_t: the mean of its unknown cells'
+        double sum = 0.0;
+        int count = 0;
+        for (int c : {f.lo, f.hi})
+          if (c >= 0) {
+            sum += phi_t_[static_cast<std::size_t>(c)];
+            ++count;
+          }
+        q2 += 2.0 * sum / count;
       }
       rho_[q] = gas_.density(q2);
     }
@@ -328,6 +350,49 @@ STORESEP_DECL void band_field::evaluate() {
     if (f.lo >= 0) residual_[f.lo] += flux;
     if (f.hi >= 0) residual_[f.hi] -= flux;
   }
+  if (unsteady) {  // + V ∂ρ/∂τ (eq. 13)
+    const double volume = grid_.cell_volume();
+    for (int a = 0; a < nu; ++a)
+      if (std::isfinite(previous_rho_[a]))
+        residual_[a] += volume * (cell_rho_[static_cast<std::size_t>(a)] - previous_rho_[a]) / time_step_;
+  }
+}
+
+STORESEP_DECL void band_field::set_unsteady(const band_unsteady_input& input) {
+  const Eigen::Index cells = grid_.cell_count();
+  require(std::isfinite(input.time_step) && input.time_step > 0.0, "band_field.unsteady.time_step", input.time_step,
+          "a positive, finite step V∞ Δt [m]");
+  require(input.previous_potential.size() == cells, "band_field.unsteady.previous_potential",
+          input.previous_potential.size(), "one value per box cell (" + std::to_string(cells) + ", NaN: none)");
+  require(input.previous_density.size() == cells, "band_field.unsteady.previous_density",
+          input.previous_density.size(), "one value per box cell (" + std::to_string(cells) + ", NaN: none)");
+  const int nu = unknown_count();
+  previous_phi_.resize(nu);
+  previous_rho_.resize(nu);
+  for (int a = 0; a < nu; ++a) {
+    const int c = unknown_cells_[static_cast<std::size_t>(a)];
+    previous_phi_[a] = input.previous_potential[c];
+    previous_rho_[a] = input.previous_density[c];
+    require(!std::isinf(previous_phi_[a]) && !std::isinf(previous_rho_[a]) &&
+                (std::isnan(previous_rho_[a]) || previous_rho_[a] > 0.0),
+            "band_field.unsteady.previous_density", previous_rho_[a],
+            "a positive density or NaN (none) at each unknown cell, and a finite or NaN potential");
+  }
+  time_step_ = input.time_step;
+  unsteady_ = true;
+  if (has_values_) evaluate();
+}
+
+STORESEP_DECL Eigen::VectorXd band_field::cell_density() const {
+  require_values("cell_density");
+  Eigen::VectorXd out = Eigen::VectorXd::Constant(grid_.cell_count(), std::numeric_limits<double>::quiet_NaN());
+  for (int a = 0; a < unknown_count(); ++a) {
+    const std::size_t u = static_cast<std::size_t>(a);
+    double rho = 1.0;
+    if (s_.nonlinear) rho = unsteady_ ? cell_rho_[u] : gas_.density(velocity_[u].squaredNorm());
+    out[unknown_cells_[u]] = rho;
+  }
+  return out;
 }
 
 STORESEP_DECL void band_field::assemble() {
@@ -341,6 +406,16 @@ STORESEP_DECL void band_field::assemble() {
     if (f.value_lh >= 0) {
       v[f.value_lh] -= k;
       v[f.value_hl] -= k;
+    }
+  }
+  if (unsteady_ && s_.nonlinear) {  // −∂R/∂Φ of V ∂ρ/∂τ: V M² ρ/(a² Δτ²) (the file comment)
+    const double volume = grid_.cell_volume();
+    for (int a = 0; a < unknown_count(); ++a) {
+      const std::size_t u = static_cast<std::size_t>(a);
+      if (!std::isfinite(previous_phi_[a]) || !std::isfinite(previous_rho_[a])) continue;
+      const double q2 = velocity_[u].squaredNorm() + 2.0 * phi_t_[u];
+      const face& f = faces_[static_cast<std::size_t>(cell_faces_[6 * u])];  // the low x face: a is its hi
+      v[f.value_hh] += volume * s_.mach * s_.mach * cell_rho_[u] / (gas_.sound_speed_squared(q2) * time_step_ * time_step_);
     }
   }
 }
@@ -473,6 +548,11 @@ STORESEP_DECL void band_field::nonlinear_sources(Eigen::VectorXd& g) const {
     if (f.lo >= 0) g[f.cell_lo] += flux;
     if (f.hi >= 0) g[f.cell_hi] -= flux;
   }
+  if (unsteady_ && s_.nonlinear)  // − ∂ρ/∂τ (G_transient, report 000)
+    for (int a = 0; a < unknown_count(); ++a)
+      if (std::isfinite(previous_rho_[a]))
+        g[unknown_cells_[static_cast<std::size_t>(a)]] -=
+            (cell_rho_[static_cast<std::size_t>(a)] - previous_rho_[a]) / time_step_;
 }
 
 STORESEP_DECL void band_field::linear_operator(Eigen::VectorXd& l) const {
@@ -497,6 +577,11 @@ STORESEP_DECL void band_field::field_operator(Eigen::VectorXd& l) const {
     if (f.lo >= 0) l[f.cell_lo] += flux;
     if (f.hi >= 0) l[f.cell_hi] -= flux;
   }
+  if (unsteady_ && s_.nonlinear)  // + ∂ρ/∂τ
+    for (int a = 0; a < unknown_count(); ++a)
+      if (std::isfinite(previous_rho_[a]))
+        l[unknown_cells_[static_cast<std::size_t>(a)]] +=
+            (cell_rho_[static_cast<std::size_t>(a)] - previous_rho_[a]) / time_step_;
 }
 
 STORESEP_DECL Eigen::VectorXd band_field::cell_potential() const {

@@ -428,7 +428,37 @@ STORESEP_DECL field_panel_result field_panel_solver::solve(const panel::onset_fl
                                     std::span<double>(phi_vol.data(), static_cast<std::size_t>(cells)), workspace);
     d.volume_seconds += detail::seconds_since(t0);
   }
+  if (band_->has_values()) {
+    r.field_potential = band_->cell_potential();
+    r.field_density = band_->cell_density();
+  }
   return r;
 }
+
+STORESEP_DECL field_panel_result field_panel_solver::solve_panels(const panel::onset_flow& onset,
+                                                                 const Eigen::VectorXd& source,
+                                                                 const Eigen::VectorXd& volume_potential) {
+  const Eigen::Index cells = box_->grid().cell_count();
+  require(source.size() == cells && source.allFinite(), "source", source.size(),
+          "one finite source value per box cell (" + std::to_string(cells) + ")");
+  require(volume_potential.size() == cells && volume_potential.allFinite(), "volume_potential",
+          volume_potential.size(), "one finite cell potential per box cell (" + std::to_string(cells) + ")");
+  field_panel_result r;
+  volume_velocities(source, volume_potential, r.added_velocity_A);
+  r.panels = panels_->solve(onset, r.added_velocity_A);
+  r.loads = detail::load_coefficients(*panels_, r.panels, s_);
+  r.source = source;
+  r.volume_potential = volume_potential;
+  field_panel_iteration h;
+  h.loads = r.loads;
+  r.diagnostics.history.push_back(h);
+  r.diagnostics.outer_iterations = 1;
+  bool finite = r.panels.doublet.allFinite();
+  for (double c : r.loads) finite = finite && std::isfinite(c);
+  r.diagnostics.status = finite ? field_panel_status::converged : field_panel_status::diverged;
+  return r;
+}
+
+STORESEP_DECL void field_panel_solver::set_unsteady(const band_unsteady_input& input) { band_->set_unsteady(input); }
 
 }  // namespace storesep::aero::full_potential

@@ -4,10 +4,12 @@
 /// src/aero_full_potential_full_potential_aero.cpp).
 
 #include <cmath>
+#include <span>
 #include <sstream>
 
 #include "storesep/aero/flowfield/aircraft_axes.hpp"
 #include "storesep/aero/full_potential/full_potential_aero.hpp"
+#include "storesep/aero/panel/detail/solution.hpp"
 #include "storesep/aero/panel/paneling.hpp"
 
 namespace storesep::aero::full_potential {
@@ -20,6 +22,8 @@ STORESEP_DECL void full_potential_aero_options::validate(const std::string& path
   require(query_max_outer_iterations >= 0 && query_max_outer_iterations <= 1000,
           path + ".full_potential.query_max_outer_iterations", query_max_outer_iterations,
           "0 (the carriage solve's budget) to 1000 outer iterations");
+  require(std::isfinite(time_step) && time_step >= 0.0, path + ".full_potential.time_step", time_step,
+          "a finite aero step >= 0 s (0: the field advances at every accepted step)");
 }
 
 namespace detail {
@@ -93,6 +97,10 @@ STORESEP_DECL full_potential_aero::full_potential_aero(geometry::store_geometry 
     if (c.role == panel::component_role::fin && (c.type == panel::surface_type::closed || c.host < 0))
       free_root_fins_ = true;
   loads_ = std::make_shared<const panel::detail::store_panel_geometry>(system_->store_mesh());
+  thin_store_panel_.assign(static_cast<std::size_t>(loads_->panels), false);
+  for (const panel::component& c : system_->store_mesh().components)
+    if (c.type != panel::surface_type::closed)
+      for (int k = c.first_panel; k < c.first_panel + c.panel_count; ++k) thin_store_panel_[static_cast<std::size_t>(k)] = true;
 
   // The carriage solve (cold): its G is every query's warm start (the file comment's decision).
   panel::onset_flow onset;
@@ -112,22 +120,69 @@ STORESEP_DECL full_potential_aero::full_potential_aero(geometry::store_geometry 
                         "raise max_outer_iterations, lower relaxation or raise the bias; or set \"unconverged\": "
                         "\"warn\" to run on the last iterate with a warning");
   auto c = std::make_shared<carriage_solution>();
+  c->volume_potential = std::move(r.volume_potential);
+  c->field_potential = std::move(r.field_potential);
+  c->field_density = std::move(r.field_density);
+  c->mu = r.panels.doublet.segment(system_->aircraft_panels(), loads_->panels);
   c->source = std::move(r.source);
   c->diagnostics = std::move(r.diagnostics);
   c->loads = r.loads;
   solution_ = std::move(c);
+  reset_state(std::numeric_limits<double>::quiet_NaN());
 }
+
+STORESEP_DECL void full_potential_aero::reset_state(double t) {
+  state_ = time_accurate_state{};
+  state_.t = t;
+  if (!options_.time_accurate) return;
+  state_.source = solution_->source;
+  state_.volume_potential = solution_->volume_potential;
+  state_.field_potential = solution_->field_potential;
+  state_.field_density = solution_->field_density;
+  state_.mu = solution_->mu;
+  state_.mu_rate = Eigen::VectorXd::Zero(solution_->mu.size());
+}
+
+STORESEP_DECL field_panel_result full_potential_aero::solve_frozen(const panel::store_pose& pose,
+                                                                   const panel::onset_flow& onset,
+                                                                   const Eigen::VectorXd& source,
+                                                                   const Eigen::VectorXd& volume_potential,
+                                                                   panel::aircraft_store_system::workspace& scratch) const {
+  const store_system_panels panels(*system_, pose, scratch);
+  field_panel_settings s = field_;
+  s.moment_reference_A = pose.cg_A;
+  field_panel_solver solver(panels, placement_, box_, s);
+  return solver.solve_panels(onset, source, volume_potential);
+}
+
+namespace detail {
+namespace {
+/// The store panel's Cp with the unsteady term of the Bernoulli equation in the store frame:
+/// the quasi-steady bracket (|V_rel|² − |V|²)/V∞² (panel_aero.hpp step 3, which already holds
+/// −v_s·∇φ of ∂φ/∂t|_A = dμ/dt|_B − v_s·∇φ) less 2 (dμ/dt|_B)/V∞² (report 000 eq. 2). The
+/// isentropic Cp is inverted for its bracket (exact where the bracket is above the vacuum limit).
+double unsteady_cp(double cp, double mach, double term, panel::pressure_rule rule) {
+  if (rule == panel::pressure_rule::linear || mach == 0.0) return cp - term;
+  const double g = 1.4, m2 = mach * mach;
+  const double base = std::max(1.0 + 0.5 * g * m2 * cp, 0.0);
+  const double bracket = (std::pow(base, (g - 1.0) / g) - 1.0) * 2.0 / ((g - 1.0) * m2);
+  return panel::detail::isentropic_pressure(mach, bracket - term);
+}
+}  // namespace
+}  // namespace detail
 
 STORESEP_DECL field_panel_result full_potential_aero::solve_pose(const panel::store_pose& pose,
                                                                  const panel::onset_flow& onset,
                                                                  const Eigen::VectorXd* initial_source,
                                                                  panel::aircraft_store_system::workspace& scratch,
-                                                                 int max_outer_iterations) const {
+                                                                 int max_outer_iterations,
+                                                                 const band_unsteady_input* unsteady) const {
   const store_system_panels panels(*system_, pose, scratch);
   field_panel_settings s = field_;
   s.moment_reference_A = pose.cg_A;  // the store's loads about its CG (the loop's stopping test)
   if (max_outer_iterations > 0) s.max_outer_iterations = max_outer_iterations;
   field_panel_solver solver(panels, placement_, box_, s);  // the band for this pose
+  if (unsteady) solver.set_unsteady(*unsteady);
   return solver.solve(onset, initial_source);
 }
 
@@ -159,6 +214,24 @@ STORESEP_DECL body_wrench<double> full_potential_aero::wrench(const load_query<d
               ", " + storesep::detail::to_text(sideslip_) + " rad)");
   const panel::detail::store_query_frame f = panel::detail::query_frame(carriage_, q);  // steps 1–2
   ++counters_->queries;
+  if (options_.time_accurate) {  // the field frozen at the last accepted step (the file comment)
+    const field_panel_result r = solve_frozen(f.pose, f.onset, state_.source, state_.volume_potential, ws.system);
+    ws.last = full_potential_query_report{};
+    ws.last.status = r.diagnostics.status;
+    ws.last.outer_iterations = r.diagnostics.outer_iterations;
+    if (r.diagnostics.status != field_panel_status::converged) {
+      std::ostringstream where;
+      where.precision(6);
+      where << "store CG at " << f.pose.cg_A.transpose() << " m in A, the frozen field's panel solve";
+      check_status(r.diagnostics, q.t, where.str());
+    }
+    store_pressure(r.panels, ws.cp);
+    const double v2 = airspeed_ * airspeed_;
+    for (Eigen::Index k = 0; k < ws.cp.size(); ++k)
+      if (!thin_store_panel_[static_cast<std::size_t>(k)])
+        ws.cp[k] = detail::unsteady_cp(ws.cp[k], mach_, 2.0 * state_.mu_rate[k] / v2, options_.cp);
+    return loads_->wrench(ws.cp, q.flight.dynamic_pressure(), q.airflow.q_bar, reference_area_, CA_);
+  }
   const field_panel_result r =
       solve_pose(f.pose, f.onset, &solution_->source, ws.system, options_.query_max_outer_iterations);
   const field_panel_diagnostics& d = r.diagnostics;
@@ -176,7 +249,64 @@ STORESEP_DECL body_wrench<double> full_potential_aero::wrench(const load_query<d
   return loads_->wrench(ws.cp, q.flight.dynamic_pressure(), q.airflow.q_bar, reference_area_, CA_);
 }
 
-STORESEP_DECL void full_potential_aero::initialise(const run_context<double>& ctx) const {
+STORESEP_DECL void full_potential_aero::on_step_accepted(double t, const rigid_body_state<double>& x) {
+  if (!options_.time_accurate) return;
+  require(std::isfinite(state_.t) && flight_ && store_, "aero.time_accurate", "an accepted step before initialise",
+          "the time-accurate full-potential model used in a run (initialise called first)");
+  const double dt = t - state_.t;
+  if (!(dt > 1e-12)) return;  // no time has passed: the committed field stands
+  if (dt < options_.time_step * (1.0 - 1e-6)) return;  // the next aero step is not due
+  const store_airflow<double> air = compute_airflow(x, *flight_);
+  const load_query<double> q{t, x, air, *flight_, *store_, 0, std::span<const rigid_body_state<double>>(&x, 1)};
+  if (!(q.airflow.airspeed > 0.0)) return;
+  const panel::detail::store_query_frame f = panel::detail::query_frame(carriage_, q);
+  band_unsteady_input in;
+  in.time_step = airspeed_ * dt;  // Δτ = V∞ Δt (the field's freestream units)
+  in.previous_potential = state_.field_potential;
+  in.previous_density = state_.field_density;
+  field_panel_result r =
+      solve_pose(f.pose, f.onset, &state_.source, commit_scratch_, options_.query_max_outer_iterations, &in);
+  if (r.diagnostics.status != field_panel_status::converged) {
+    std::ostringstream where;
+    where.precision(6);
+    where << "store CG at " << f.pose.cg_A.transpose() << " m in A, the time-accurate step of " << dt << " s";
+    check_status(r.diagnostics, t, where.str());
+  }
+  Eigen::VectorXd mu = r.panels.doublet.segment(system_->aircraft_panels(), loads_->panels);
+  state_.mu_rate = (mu - state_.mu) / dt;  // dμ/dt|_B, BDF1: a store panel is the same body point
+  state_.mu = std::move(mu);
+  state_.source = std::move(r.source);
+  state_.volume_potential = std::move(r.volume_potential);
+  if (r.field_potential.size() > 0) {
+    state_.field_potential = std::move(r.field_potential);
+    state_.field_density = std::move(r.field_density);
+  }
+  state_.t = t;
+  ++state_.steps;
+}
+
+STORESEP_DECL void full_potential_aero::serialize_state(io::restart_archive& ar) {
+  if (!options_.time_accurate) return;  // history-free: nothing to carry
+  ar.value("fp_aero.time", state_.t);
+  ar.value("fp_aero.steps", state_.steps);
+  const Eigen::Index cells = box_->grid().cell_count(), panels = loads_->panels;
+  if (ar.reading()) {
+    state_.source.resize(cells);
+    state_.volume_potential.resize(cells);
+    state_.field_potential.resize(cells);
+    state_.field_density.resize(cells);
+    state_.mu.resize(panels);
+    state_.mu_rate.resize(panels);
+  }
+  ar.vector("fp_aero.source", state_.source);
+  ar.vector("fp_aero.volume_potential", state_.volume_potential);
+  ar.vector("fp_aero.field_potential", state_.field_potential);
+  ar.vector("fp_aero.field_density", state_.field_density);
+  ar.vector("fp_aero.mu", state_.mu);
+  ar.vector("fp_aero.mu_rate", state_.mu_rate);
+}
+
+STORESEP_DECL void full_potential_aero::initialise(const run_context<double>& ctx) {
   const double M = ctx.flight.mach();
   require(std::abs(M - mach_) <= 1e-9, "flight.mach", M,
           "the Mach number the full-potential model was solved at, " + storesep::detail::to_text(mach_));
@@ -190,6 +320,9 @@ STORESEP_DECL void full_potential_aero::initialise(const run_context<double>& ct
   require(std::abs(-cg.x() - cg_from_nose_) <= 1e-9 * std::max(1.0, cg_from_nose_) && cg.y() == 0.0 && cg.z() == 0.0,
           "store.cg_from_nose", -cg.x(),
           "the CG station the store was paneled about, " + storesep::detail::to_text(cg_from_nose_) + " m, on the axis");
+  flight_.emplace(ctx.flight);
+  store_.emplace(ctx.store);
+  reset_state(ctx.start_time);
 }
 
 STORESEP_DECL std::vector<std::string> full_potential_aero::validity_warnings(const run_context<double>& ctx) const {
