@@ -99,9 +99,19 @@
 ///    solve at the run's start time (the store at rest at carriage: Φ^{n−1} the carriage field).
 /// The model then holds one trajectory's state (one per simulator, which holds it by value);
 /// copies share the factorised system, the box and the carriage solve.
-/// Measured (tests/aero_full_potential/unsteady_test.cpp, "[fp_unsteady]"): see that file's
-/// printed lines (the steady limit at carriage, the dropping store's unsteady increment, the
-/// restart and the thread count).
+/// Measured (tests/aero_full_potential/unsteady_test.cpp, "[fp_unsteady]", M 0.6, the coarse
+/// configuration of "[fp_aero]", h 0.5 m):
+///  - steady limit: one 10 ms step at carriage from the carriage field, the loads within 3.3e-5
+///    relative of the carriage loads (2 outer iterations); the time-accurate model held at
+///    carriage for three 10 ms steps: CN 0.838318 both, every coefficient within 1.4e-5 of the
+///    quasi-steady model's (asserted 4 × the load tolerance);
+///  - the store dropping at 10 m/s from the carriage field (one 10 ms step): C_Fz −1.1233 against
+///    the quasi-steady −1.1243 (the largest load change 0.27 %);
+///  - trial-stage queries leave the committed state bit-identical; a run continued from its
+///    checkpoint is bit-identical to the whole run, with 1 and 2 threads.
+/// Limit (measured): the ∂ρ/∂t term makes G stiff in the loop (∂G/∂Φ ~ M²/(V∞Δt)²): at V∞Δt =
+/// 0.74 m (4 ms, 1.5 cells) the coupled loop diverged in 11 outer iterations at ω = 0.6; 10 ms
+/// (1.86 m) converges in 2–5. A lower `relaxation` is the user's lever (untried).
 ///
 /// Not built: in the time-accurate mode, the Galilean check (a store translating through still
 /// air gives the fixed store's loads; the brief's test b), the unsteady term on thin store
