@@ -23,7 +23,9 @@
 /// A run that stops early still writes its files, complete up to its last step, marked: the CSV
 /// files start with a `# PARTIAL:` line, the summary has `partial_output: true`, and
 ///  - a numerical failure (`integration_error`) or a table left (`table_range_error`): status
-///    "failed" with the failure; exit code 1;
+///    "failed" with the failure; exit code 1; so is a query of aero model "full_potential" whose
+///    coupled loop diverged or did not converge with "unconverged": "error"
+///    (`full_potential_aero_error`): reason "full-potential coupling diverged" / "... not converged";
 ///  - allocation failure (`std::bad_alloc`): status "failed: out of memory" with the time and
 ///    the last recorded state; exit code 1;
 ///  - the step budget: status "reached_step_limit"; the output budget: status

@@ -45,14 +45,20 @@ struct full_potential_aero_spec {
 
   template <class Archive>
   void serialize(Archive& a) {
-    using schema::dimension, schema::positive, schema::non_negative;
+    using schema::dimension;
     a.required("CA", axial_force_coefficient, dimension::dimensionless, schema::finite,
                "the axial-force coefficient CA (the one aerodynamic input, as report 002), finite");
     solver.serialize(a);  // the panel model's keys at the model's own level
     a.choice("cp", cp, {{"isentropic", panel_cp_rule::isentropic}, {"linear", panel_cp_rule::linear}});
-    a.optional("drop_distance", drop_distance, dimension::length, positive, "a drop distance > 0");
-    a.optional("lateral_half_width", lateral_half_width, dimension::length, non_negative, "a half-width >= 0");
-    a.optional("aft_drift", aft_drift, dimension::length, non_negative, "an aft drift >= 0");
+    // The default box's store path: at most 100 m each (a store-separation distance; beyond it a
+    // slip of units, which would otherwise surface as a cell-count refusal of "spacing").
+    const auto path_length = [](bool zero_ok) {
+      return [zero_ok](double v) { return std::isfinite(v) && (zero_ok ? v >= 0.0 : v > 0.0) && v <= 100.0; };
+    };
+    a.optional("drop_distance", drop_distance, dimension::length, path_length(false), "a drop distance > 0 and <= 100 m");
+    a.optional("lateral_half_width", lateral_half_width, dimension::length, path_length(true),
+               "a half-width >= 0 and <= 100 m");
+    a.optional("aft_drift", aft_drift, dimension::length, path_length(true), "an aft drift >= 0 and <= 100 m");
     a.maybe_object("full_potential", full_potential,
                    "an object of full-potential settings {\"box\", \"spacing\", \"bias\", \"relaxation\", ...}");
   }

@@ -101,7 +101,8 @@ struct full_potential_spec {
   void serialize(Archive& a) {
     using schema::dimension;
     a.maybe_object("box", box, "an object {\"lower_A\": [x, y, z], \"upper_A\": [x, y, z]} in aircraft axes");
-    a.optional("margin", margin, dimension::length, schema::non_negative, "a margin >= 0 around the default box");
+    a.optional("margin", margin, dimension::length, [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 100.0; },
+               "a margin >= 0 and <= 100 m around the default box");
     a.optional("spacing", spacing, dimension::length, schema::positive, "a cell edge h > 0");
     a.optional("max_cells", max_cells, dimension::dimensionless,
                [](double v) { return std::isfinite(v) && v >= 64 && v <= 2e7 && std::floor(v) == v; },

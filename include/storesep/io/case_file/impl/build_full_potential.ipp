@@ -2,6 +2,7 @@
 // The definitions of case_file/build_full_potential.hpp (core/config.hpp): included by the header
 // in the header-only form, compiled once in src/case_file_full_potential.cpp otherwise.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -27,6 +28,12 @@ STORESEP_DECL std::string fp_fixed(double v, int digits) {
   os.setf(std::ios::fixed);
   os.precision(digits);
   os << v;
+  return os.str();
+}
+STORESEP_DECL std::string fp_scientific(double v) {
+  std::ostringstream os;
+  os.precision(2);
+  os << std::scientific << v;
   return os.str();
 }
 }  // namespace detail
@@ -62,6 +69,15 @@ STORESEP_DECL full_potential_box make_full_potential_box(const case_spec& c, con
   };
   double pad = 0.0;
   if (fs.box) {
+    // A box given as corners: each upper coordinate above the lower one (a swapped or flat box
+    // would otherwise be read as its mirror, or refused as a cell-count fault of "spacing").
+    const Eigen::Vector3d lo_A(fs.box->lower_A[0], fs.box->lower_A[1], fs.box->lower_A[2]);
+    const Eigen::Vector3d hi_A(fs.box->upper_A[0], fs.box->upper_A[1], fs.box->upper_A[2]);
+    require(all_finite(lo_A), block + ".box.lower_A", lo_A.transpose(), "finite corner coordinates [m]");
+    require(all_finite(hi_A), block + ".box.upper_A", hi_A.transpose(), "finite corner coordinates [m]");
+    require((hi_A - lo_A).minCoeff() > 0.0, block + ".box.upper_A", hi_A.transpose(),
+            "each coordinate above lower_A's (" + storesep::detail::to_text(lo_A.transpose()) +
+                " m): the far corner of a box of positive extent");
     add_corners(Eigen::Vector3d(fs.box->lower_A[0], fs.box->lower_A[1], fs.box->lower_A[2]),
                 Eigen::Vector3d(fs.box->upper_A[0], fs.box->upper_A[1], fs.box->upper_A[2]));
   } else {
@@ -87,7 +103,7 @@ STORESEP_DECL full_potential_box make_full_potential_box(const case_spec& c, con
   out.cells = 1.0;
   Eigen::Vector3d n;
   for (int d = 0; d < 3; ++d) {
-    n[d] = std::ceil((g.upper[d] - g.lower[d]) / g.spacing - 1e-9);  // box_grid's count
+    n[d] = std::max(0.0, std::ceil((g.upper[d] - g.lower[d]) / g.spacing - 1e-9));  // box_grid's count (no "-0")
     out.cells *= n[d];
   }
   auto text = [](double v) { return storesep::detail::to_text(v); };
@@ -95,9 +111,12 @@ STORESEP_DECL full_potential_box make_full_potential_box(const case_spec& c, con
   if (out.cells > fs.max_cells)
     throw invalid_input(key, text(fs.spacing),
                         "a cell edge whose box fits " + block + ".max_cells = " + text(fs.max_cells) +
-                            " (this box needs " + shape + ", about " + detail::fp_fixed(0.6e-6 * out.cells, 1) +
+                            " (this box needs " + shape + ", about " +
+                            (0.6e-6 * out.cells < 1e6 ? detail::fp_fixed(0.6e-6 * out.cells, 1)
+                                                      : detail::fp_scientific(0.6e-6 * out.cells)) +
                             " GB)",
-                        "raise the spacing or max_cells, or give a smaller \"box\"");
+                        "raise the spacing or max_cells, or give a smaller \"box\" (or, for the default box, a "
+                        "shorter store path or margin)");
   try {
     g.validate("grid");
   } catch (const invalid_input&) {
@@ -199,6 +218,35 @@ STORESEP_DECL std::shared_ptr<const aero::full_potential::full_potential_aero> m
   // The box before any work (step 1 of build_full_potential.hpp): its cells against max_cells.
   const full_potential_box box = make_full_potential_box(c, fc, fs, s.solver, s.drop_distance, s.lateral_half_width,
                                                          s.aft_drift, 0.0, "aero.full_potential");
+  {
+    // The store is paneled inside the coupled solve: cells larger than the store resolve none of
+    // its flow (a 30 km cell ran, its carriage max local Mach the freestream's: the panel model's
+    // loads under the full-potential name).
+    const double L = make_store_geometry(c.store).body.length();
+    require(fs.spacing <= L, "aero.full_potential.spacing", fs.spacing,
+            "a cell edge h [m] at most the store's length " + storesep::detail::to_text(L) +
+                " m (coarser cells resolve nothing of the store's flow)");
+  }
+  if (fs.box) {
+    // The store is paneled inside the coupled solve: a given box must hold it at carriage (its
+    // axis from nose to base), or the field's nonlinear sources miss the store's own flow and the
+    // loads are the panel model's under another name (the default box always holds it).
+    const aero::carriage_placement cp = make_carriage_placement(c.carriage);
+    const double L = make_store_geometry(c.store).body.length();
+    const Eigen::Vector3d axis_A = cp.attitude_AB * Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d lo_A(fs.box->lower_A[0], fs.box->lower_A[1], fs.box->lower_A[2]);
+    const Eigen::Vector3d hi_A(fs.box->upper_A[0], fs.box->upper_A[1], fs.box->upper_A[2]);
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(cp.cg_A + c.store.cg_from_nose * axis_A),
+                                     Eigen::Vector3d(cp.cg_A - (L - c.store.cg_from_nose) * axis_A)})
+      if (!((p - lo_A).minCoeff() >= 0.0 && (hi_A - p).minCoeff() >= 0.0))
+        throw invalid_input("aero.full_potential.box", "lower_A " + storesep::detail::to_text(lo_A.transpose()) +
+                                                           ", upper_A " + storesep::detail::to_text(hi_A.transpose()) + " m",
+                            "a box holding the store at carriage (its nose and base at " +
+                                storesep::detail::to_text((cp.cg_A + c.store.cg_from_nose * axis_A).transpose()) + " and " +
+                                storesep::detail::to_text((cp.cg_A - (L - c.store.cg_from_nose) * axis_A).transpose()) +
+                                " m in aircraft axes)",
+                            "leave \"box\" out for the default (the aircraft's panels and the store's path)");
+  }
   fp::full_potential_aero_options o;
   o.paneling = make_paneling_options(s.solver);
   o.solver = make_panel_method_options(s.solver);

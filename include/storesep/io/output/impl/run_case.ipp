@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "storesep/aero/full_potential/full_potential_aero.hpp"
 #include "storesep/aero/tables/out_of_range.hpp"
 #include "storesep/io/case_file/write.hpp"
 #include "storesep/io/output/csv_comments.hpp"
@@ -199,6 +200,13 @@ STORESEP_DECL int run_case(const run_request& req, const case_file::policy_regis
   } catch (const aero::table_range_error& e) {
     failure = run_failure{"table out of range", e.time().value_or(last_t()), 0.0, e.what(),
                           "see the last row of trajectory.csv"};
+  } catch (const aero::full_potential::full_potential_aero_error& e) {
+    // A query's coupled loop that diverged, or ran out of outer iterations with "unconverged":
+    // "error" (full_potential_aero.hpp "Statuses"): a failure at that time, the rows so far kept.
+    failure = run_failure{std::string("full-potential coupling ") +
+                              (e.status() == aero::full_potential::field_panel_status::diverged ? "diverged"
+                                                                                               : "not converged"),
+                          e.time(), 0.0, e.what(), rec.last() ? detail::record_text(*rec.last()) : std::string("none recorded")};
   } catch (const output_write_error& e) {
     progress.finish();
     err << "storesep_run: cannot write the output to " << dir.string() << ": " << e.what() << "\n"
