@@ -11,6 +11,8 @@
 //  - a query whose coupled loop fails mid-run (full_potential_aero_error) ends the run as a
 //    failure with its files written, marked partial (it escaped the runner as an internal error,
 //    exit code 3, everything the run had written thrown away);
+//  - aero model "full_potential" as a synthesis source: refused (as before), the message now says
+//    how to get report 000's field into the computation (the slender body in its flowfield);
 //  - the refusals that already held, pinned: a cell-count explosion refused by max_cells before any
 //    allocation, iteration and cell budgets out of range, M >= 1, a huge blend radius, a
 //    full-potential aero model as a synthesis source, a nested synthesis.
@@ -196,7 +198,7 @@ TEST_CASE("Hostile full-potential and synthesis inputs are refused before any wo
                       {"tunnel", {{"model", "constant"}, {"coefficients", {{"CA", 0.3}}}}},
                       {"carriage", {{"model", "constant"}, {"coefficients", {{"CA", 0.3}}}}}, {"computed", fp}};
        },
-       "aero.computed.model", "\"full_potential\" is not a source for computed"},
+       "aero.computed.model", "is not built as a synthesis source: for report 000's field"},
       {"a blend radius of 1e300", [](json& c) {
          c["aero"] = {{"model", "synthesis"}, {"blend_radius", 1e300}};
        },

@@ -64,7 +64,13 @@ STORESEP_DECL void read_synthesis_source(object_reader& r, std::string_view key,
     throw invalid_input(s.key_path("model"), detail::type_name(m),
                         "one of " + names + (known ? " (\"" + name + "\" is not a source for " +
                                                          std::string(synthesis_slot_name(slot)) + ": " +
-                                                         detail::synthesis_slot_meaning(slot) + ")"
+                                                         detail::synthesis_slot_meaning(slot) + ")" +
+                                                         (name == "full_potential"
+                                                              ? "; aero model \"full_potential\" is not built as a "
+                                                                "synthesis source: for report 000's field as the "
+                                                                "computation give {\"model\": \"slender_body\", "
+                                                                "\"flowfield\": {\"model\": \"full_potential\"}}"
+                                                              : std::string())
                                                    : std::string()));
   }
   v.model = detail::synthesis_source_at(index, std::make_index_sequence<synthesis_source_list::size>{});
