@@ -24,6 +24,13 @@
 /// aircraft's panels and of the store path's box (drop_distance, lateral_half_width, aft_drift,
 /// as the grid flowfield), padded by full_potential.margin. `load_tolerance` is on the store's
 /// loads here; `unconverged` applies to the carriage solve and to every query.
+/// Refused before any work, besides each key's range (H25, tests/case_file/hostile_fp_inputs_test.cpp
+/// "[hostile_fp]"): a given `box` whose upper corner is not above its lower one in every
+/// coordinate, or that does not hold the store at carriage (its nose and base on the axis); a
+/// `spacing` above the store's length (such cells resolve nothing of its flow: a 30 km cell ran,
+/// its carriage max local Mach the freestream's); drop_distance, lateral_half_width, aft_drift and
+/// full_potential.margin above 100 m. A query whose loop fails mid-run ends the run as a failure
+/// with its files written, marked partial (io/output/run_case.hpp).
 
 #include <iosfwd>
 #include <optional>
