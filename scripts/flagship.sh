@@ -20,6 +20,10 @@
 #                                    full-potential flowfield (report 000, issue 11; through the
 #                                    grid), and fp_overlay.png: it beside the linear (lattice) release
 #   out/generic_store_release_m06_fp/  the same at M 0.6, and fp_overlay.png beside the M 0.6 lattice release
+#   out/generic_store_release_fp_aero/  M 0.95 with the store's loads from the coupled full-potential
+#                                    method (store and aircraft paneled together with the field's
+#                                    volume sources at every pose), fp_overlay.png beside the
+#                                    slender body in the full-potential flowfield
 #   out/generic_store_release_fp_synthesis/  M 0.95, report 000's data synthesis: the full-potential
 #                                    increments on the freestream anchor, the carriage anchor near
 #                                    carriage; fp_overlay.png beside the full-potential release
@@ -85,6 +89,11 @@ out='$outdir/fp_overlay.png'; len='$len'; title='generic store release at M $mac
 }
 fp_release examples/cases/generic_store_release_fp.json "$here/out/generic_store_release_fp" "$out" 0.95
 fp_release examples/cases/generic_store_release_m06_fp.json "$here/out/generic_store_release_m06_fp" "$out06" 0.6
+# The full-potential store loads at M 0.95 (aero model "full_potential": the store paneled with
+# the aircraft in the coupled field at every pose), overlaid on the slender body in that field.
+fp_release examples/cases/generic_store_release_fp_aero.json "$here/out/generic_store_release_fp_aero" \
+  "$here/out/generic_store_release_fp" 0.95 "slender-body(FP-flowfield) full-potential(store-loads)" \
+  "slender body in the full-potential flowfield and full-potential store loads"
 # Report 000's data synthesis at M 0.95: the full-potential computation's interference increments
 # on the freestream anchor, the carriage anchor from report 003's numbers blended in near
 # carriage (the case's aero comments); overlaid on the full-potential release it starts from.
