@@ -113,21 +113,21 @@ TEST_CASE("volume_source_field: the Gaussian blob's exact velocity inside the bo
   CHECK(errors[1] / scale < full_or_coarse(0.015, 0.03));  // sanitizers: 16 → 32 cells, measured 2.5 %
 }
 
-TEST_CASE("volume_source_field: outside the box the multipole expansion of an off-centre blob",
+TEST_CASE("volume_source_field: outside the lookup the direct sum of an off-centre blob",
           "[aero_full_potential][volume_field]") {
-  // Blob at (0.3, −0.2, 0.1) in the box [−1, 1]³: its dipole about the box centre is 0.37 Q and
-  // its quadrupole 0.14 Q, so the truncation after the quadrupole errs by about (0.37/r)³ of the
-  // monopole's velocity times the octupole's weight (l + 1 = 4 for a gradient); the cells'
-  // representation adds O(h²). Asserted: within 5 (0.37/r)³ + 1e-3 of the exact velocity at
-  // r = 1.8–4 (relative; measured worst 2.7 % at 1.8 against 4.3 % allowed). A dipole-less
-  // expansion errs by about 2 × 0.37/r (40 % at 1.8) and fails.
+  // Blob at (0.3, −0.2, 0.1) in the box [−1, 1]³, outside points at r = 1.8–4 from the box
+  // centre. Reference: the exact field of the Gaussian (Gauss's theorem). The direct sum is exact
+  // for the cell-constant sources in its near cells, errs by O((h/d)⁴) in its point sources and by
+  // about (1/4)³ of a distant block's share in the block expansions, so what is left is the cells'
+  // representation of the blob, O(h²) (h/σ = 0.42: measured 1.6e-4 relative at worst).
+  // Asserted: 2e-3 (the previous box-quadrupole expansion erred by 2.7 % at r = 1.8, and fails).
   const double beta = 0.8;
   gaussian_blob blob;
   blob.sigma = 0.15;
   blob.centre = Eigen::Vector3d(0.3, -0.2, 0.1);
   const blob_field f(blob, full_or_coarse(32, 20), 2.0, Eigen::Vector3d::Constant(-1.0), beta);
-  const double s = blob.centre.norm();
   int checked = 0;
+  double worst = 0.0;
   for (double r : {1.8, 2.5, 4.0})
     for (const Eigen::Vector3d& dir : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-0.6, 0.8, 0), Eigen::Vector3d(0.3, -0.4, -0.866),
                                       Eigen::Vector3d(0, 0, 1)}) {
@@ -136,17 +136,80 @@ TEST_CASE("volume_source_field: outside the box the multipole expansion of an of
       const Eigen::Vector3d exact = exact_velocity(blob, p, beta);
       const double err = (f.field.velocity(p) - exact).norm() / exact.norm();
       INFO("r " << r << ", dir " << dir.transpose() << ": relative error " << err);
-      CHECK(err < 5.0 * std::pow(s / r, 3) + 1e-3);
+      worst = std::max(worst, err);
+      CHECK(err < full_or_coarse(2e-3, 5e-3));  // sanitizers: 20 cells, h/σ 0.67
       ++checked;
     }
   CHECK(checked == 12);
-  // Just across the box face, the interpolated field and the expansion meet within that error.
-  const Eigen::Vector3d in(beta * 0.999, 0.1, 0.0), out(beta * 1.001, 0.1, 0.0);
-  REQUIRE(f.field.in_box(in));
-  REQUIRE_FALSE(f.field.in_box(out));
-  const double jump = (f.field.velocity(in) - f.field.velocity(out)).norm() / exact_velocity(blob, in, beta).norm();
-  WARN("volume_source_field: the jump across the box face (x = 1): " << jump << " of the velocity there");
-  CHECK(jump < 5.0 * std::pow(s / 1.0, 3) + 0.02);
+  WARN("volume_source_field: direct sum outside the box, worst relative error " << worst);
+}
+
+TEST_CASE("volume_source_field: continuous where the lookup hands over to the direct sum, and across the box face",
+          "[aero_full_potential][volume_field]") {
+  // The blob close to the +x face (its core 1.7 σ from it: the worst case, sources reaching the
+  // face, as a shock or the pylon's layer can), a 7 × 7 lattice of points on each of the six
+  // switch surfaces (the outer cells' centres) and on the box faces, ±1e-6 either side. Reference
+  // for the jump: the exact blob's field there. The jump is the lookup's error against the direct
+  // sum (exact for the cells), so it is bounded by the lookup's error against the exact field
+  // plus the direct sum's (the cells' representation); both measured here. Measured (32 cells,
+  // σ/h 2.4): jump at the switch 4.1 % of the peak velocity (the lookup's one-sided differences
+  // next to the face at this coarse σ/h: its error there is of the same size), across the box
+  // face 1.1e-5 (the direct sum on both sides: round-off of the closed-form cells on their face
+  // planes). The previous box-quadrupole expansion outside the box jumped by ~6 % at the face
+  // with the source 0.7 from it (the blob test above, then). Asserted: the jump within
+  // 1.1 × (lookup error + direct-sum error) + 1e-3 of the peak, and 1e-4 across the face.
+  const double beta = 0.7;
+  gaussian_blob blob;
+  blob.sigma = 0.15;
+  blob.centre = Eigen::Vector3d(0.75, 0.1, -0.05);
+  const int n = full_or_coarse(32, 20);
+  const blob_field f(blob, n, 2.0, Eigen::Vector3d::Constant(-1.0), beta);
+  const double h = 2.0 / n, eps = 1e-6;
+  double peak = 0.0;
+  for (int m = 0; m < 200; ++m) {  // the peak speed, on the blob's radius of maximum |∇φ| (≈ σ)
+    const Eigen::Vector3d dir(std::cos(0.7 * m), std::sin(0.7 * m) * std::cos(1.1 * m), std::sin(1.1 * m));
+    const Eigen::Vector3d q = blob.centre + 0.15 * dir.normalized();
+    peak = std::max(peak, blob.gradient(q).norm());
+  }
+  double switch_jump = 0.0, face_jump = 0.0, lookup_error = 0.0, direct_error = 0.0;
+  for (int a = 0; a < 3; ++a)
+    for (int side : {-1, 1})
+      for (int u = 0; u < 7; ++u)
+        for (int v = 0; v < 7; ++v) {
+          Eigen::Vector3d q;
+          const int b = (a + 1) % 3, c = (a + 2) % 3;
+          q[b] = -1.0 + h + (2.0 - 2.0 * h) * u / 6.0;
+          q[c] = -1.0 + h + (2.0 - 2.0 * h) * v / 6.0;
+          auto at = [&](double x) {
+            Eigen::Vector3d r = q;
+            r[a] = x;
+            return f.field.velocity(Eigen::Vector3d(beta * r.x(), r.y(), r.z()));
+          };
+          auto lookup = [&](double x) {
+            Eigen::Vector3d r = q;
+            r[a] = x;
+            return f.field.in_lookup(Eigen::Vector3d(beta * r.x(), r.y(), r.z()));
+          };
+          const double centre = side * (1.0 - 0.5 * h), face = side * 1.0;
+          REQUIRE(lookup(centre - side * eps));
+          REQUIRE_FALSE(lookup(centre + side * eps));
+          switch_jump = std::max(switch_jump, (at(centre - side * eps) - at(centre + side * eps)).norm());
+          Eigen::Vector3d r = q;
+          r[a] = centre;
+          const Eigen::Vector3d exact = blob.gradient(r), p_S(beta * r.x(), r.y(), r.z());
+          const Eigen::Vector3d exact_S(exact.x() / beta, exact.y(), exact.z());
+          lookup_error = std::max(lookup_error, (at(centre - side * eps) - exact_S).norm());
+          direct_error = std::max(direct_error, (at(centre + side * eps) - exact_S).norm());
+          face_jump = std::max(face_jump, (at(face - side * eps) - at(face + side * eps)).norm());
+        }
+  WARN("volume_source_field, blob near the +x face: jump where the lookup hands over " << switch_jump / peak
+                                                                                      << " of the peak velocity, across the box face "
+                                                                                      << face_jump / peak << "; lookup error there "
+                                                                                      << lookup_error / peak << ", direct sum's "
+                                                                                      << direct_error / peak);
+  CHECK(switch_jump <= 1.1 * (lookup_error + direct_error) + 1e-3 * peak);
+  CHECK(direct_error / peak < 1e-2);
+  CHECK(face_jump / peak < 1e-4);
 }
 
 TEST_CASE("volume_source_field: bad input and the empty field", "[aero_full_potential][volume_field]") {

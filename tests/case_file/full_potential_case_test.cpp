@@ -134,8 +134,39 @@ TEST_CASE("A case with the coupled full-potential flowfield loads, builds and re
   for (const auto& l : loads) CHECK(std::isfinite(l.CN));
 }
 
+TEST_CASE("The band_newton key round-trips and switches the band field to Newton", "[case_file][case_fp]") {
+  // Newton and Picard converge to one discrete field (band_field.hpp "Newton": the fields within
+  // 1e-8 of each other), so the coupled loads agree to the outer loop's own tolerance: the store's
+  // coefficients within 1e-3 (the load tolerance 1e-4 of the aircraft's loads, relayed through
+  // the field to the store). The description names the mode.
+  json c = fp_case();
+  const case_spec picard = parsed(c);
+  CHECK_FALSE(std::get<slender_body_spec>(picard.aero).flowfield.full_potential_settings().band_newton);
+  fp_settings(c)["band_newton"] = true;
+  const case_spec newton = parsed(c);
+  CHECK(std::get<slender_body_spec>(newton.aero).flowfield.full_potential_settings().band_newton);
+  CHECK(to_json(newton)["aero"]["flowfield"]["full_potential"]["band_newton"] == true);
+  CHECK(parse_case(to_json(newton), ".", "again") == newton);
+  const case_setup a = build_case(picard), b = build_case(newton);
+  CHECK_THAT(b.aero_description, Contains("band Newton"));
+  const auto la = store_loads(a), lb = store_loads(b);
+  for (std::size_t i = 0; i < la.size(); ++i) {
+    INFO("pose " << i << ": CN " << la[i].CN << " vs " << lb[i].CN << ", Cm " << la[i].Cm << " vs " << lb[i].Cm);
+    CHECK(std::abs(la[i].CN - lb[i].CN) <= 1e-3);
+    CHECK(std::abs(la[i].Cm - lb[i].Cm) <= 1e-3);
+    CHECK(std::abs(la[i].CY - lb[i].CY) <= 1e-3);
+  }
+}
+
 TEST_CASE("Hostile full-potential settings are refused before any work, naming the key", "[case_file][case_fp]") {
   const std::string fp = "aero.flowfield.full_potential.";
+  {
+    json c = fp_case();
+    fp_settings(c)["band_newton"] = 1;
+    const invalid_input e = error_of(c);
+    CHECK(e.field() == fp + "band_newton");
+    CHECK_THAT(e.what(), Contains("true or false"));
+  }
   {
     json c = fp_case();
     fp_settings(c)["spacings"] = 0.5;

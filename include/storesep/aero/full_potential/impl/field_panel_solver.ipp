@@ -11,6 +11,7 @@
 #include <span>
 
 #include "storesep/aero/full_potential/field_panel_solver.hpp"
+#include "storesep/aero/full_potential/volume_source_field.hpp"
 #include "storesep/aero/panel/detail/assembly.hpp"
 #include "storesep/aero/panel/pressure_loads.hpp"
 #include "storesep/core/error.hpp"
@@ -157,27 +158,14 @@ STORESEP_DECL void field_panel_solver::volume_velocities_S(const Eigen::Matrix3X
   const std::vector<point_potential> pp = volume_->potentials_at(inside_points, g, phi, s_.threads);
   for (std::size_t k = 0; k < pp.size(); ++k) grad_xi.col(inside_index[k]) = pp[k].gradient;
   if (!outside_points.empty()) {
-    // Direct sum over the source cells: closed form near, point source (a cube's quadrupole is 0) beyond.
-    std::vector<int> cells;
-    for (Eigen::Index c = 0; c < source.size(); ++c)
-      if (source[c] != 0.0) cells.push_back(static_cast<int>(c));
-    const double near = s_.near_cells * box.spacing.maxCoeff(), volume = box.spacing.prod();
+    // The direct sum over the source cells, the flowfield's own evaluation there (volume_source_field.hpp):
+    // closed form near, point source (a cube's quadrupole is 0) beyond, distant blocks by their quadrupole.
+    const volume_direct_sum direct(box, g, s_.near_cells);
     parallel_for(static_cast<std::ptrdiff_t>(outside_points.size()), s_.threads,
                  [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
-                   for (std::ptrdiff_t k = begin; k < end; ++k) {
-                     const Eigen::Vector3d& x = outside_points[static_cast<std::size_t>(k)];
-                     Eigen::Vector3d grad = Eigen::Vector3d::Zero();
-                     for (int c : cells) {
-                       const int i = c % box.cells[0], jj = (c / box.cells[0]) % box.cells[1],
-                                 kk = c / (box.cells[0] * box.cells[1]);
-                       const Eigen::Vector3d d = x - box.centre(i, jj, kk);
-                       const double r = d.norm();
-                       // ∇(−V/(4π r)) = V d/(4π r³)
-                       grad += source[c] * (r <= near ? box_potential_and_gradient(d, box.spacing).gradient
-                                                      : Eigen::Vector3d(volume / (4.0 * std::numbers::pi * r * r * r) * d));
-                     }
-                     grad_xi.col(outside_index[static_cast<std::size_t>(k)]) = grad;
-                   }
+                   for (std::ptrdiff_t k = begin; k < end; ++k)
+                     grad_xi.col(outside_index[static_cast<std::size_t>(k)]) =
+                         direct.gradient(outside_points[static_cast<std::size_t>(k)]);
                  },
                  1);
   }

@@ -79,7 +79,7 @@ enum class full_potential_unconverged { error, warn };
 ///   "full_potential": {"box": {"lower_A": [x, y, z], "upper_A": [x, y, z]},   (absent: below)
 ///                      "margin": 1.0, "spacing": 0.25, "max_cells": 1e6,
 ///                      "bias": {"coefficient": 1, "switching_mach": 0.95}, "nonlinear": true,
-///                      "relaxation": 0.6, "max_outer_iterations": 30, "load_tolerance": 1e-4,
+///                      "band_newton": false, "relaxation": 0.6, "max_outer_iterations": 30, "load_tolerance": 1e-4,
 ///                      "unconverged": "error"}
 /// The default box: the bounding box, in the solver frame S (x along the freestream), of the
 /// aircraft's panels and of the store path's box (the grid's `store_path_box` keys), padded by
@@ -91,6 +91,9 @@ struct full_potential_spec {
   double max_cells = 1e6;  ///< refused above (the band field needs about 0.6 kB a cell)
   full_potential_bias_spec bias{};
   bool nonlinear = true;   ///< false: the field's operator is linear (G ≡ 0: the panels' flowfield)
+  /// The band field's solves by Newton–Krylov after 3 Picard steps (band_field.hpp "Newton"),
+  /// instead of Picard alone; both converge to the same discrete field.
+  bool band_newton = false;
   double relaxation = 0.6;          ///< ω of G ← G + ω (G_nl − G)
   int max_outer_iterations = 30;
   double load_tolerance = 1e-4;     ///< relative change of every aircraft load coefficient
@@ -108,6 +111,7 @@ struct full_potential_spec {
                "a whole cell budget, 64 to 2e7 (about 0.6 kB a cell)");
     a.optional_object("bias", bias, "an object {\"coefficient\", \"switching_mach\"}");
     a.flag("nonlinear", nonlinear);
+    a.flag("band_newton", band_newton);
     a.optional("relaxation", relaxation, dimension::dimensionless,
                [](double v) { return std::isfinite(v) && v > 0.0 && v <= 1.0; },
                "an under-relaxation factor omega in (0, 1]");
