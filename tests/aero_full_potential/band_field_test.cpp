@@ -467,6 +467,46 @@ double field_difference(const band_field& a, const band_field& b) {
   return d;
 }
 
+TEST_CASE("band field: the residual's loops on several threads give the serial field bit for bit",
+          "[band_field][band_threads][coarse_under_sanitizers]") {
+  // Each face and cell is written by one thread and the residual is a gather over each cell's
+  // six faces (no shared sums), so the Picard and Newton solves, G_nl and the diagnostics are
+  // identical for 1, 2 and 3 threads. The upwind bias is made active (M_c 0.6 < the sphere's
+  // local Mach ≈ 0.75) so that its loop is exercised too.
+  band_field_settings s;
+  s.mach = 0.5;
+  s.bias = {1.0, 0.6};
+  const box_grid grid = cube(2.5, full_or_coarse(0.2, 0.3), 0.5);
+  const triangles sphere = icosphere(3);
+  for (bool newton : {false, true}) {
+    Eigen::VectorXd phi[3], g[3];
+    band_field_diagnostics d[3];
+    for (int t = 1; t <= 3; ++t) {
+      band_field_settings st = newton ? newton_on(s) : s;
+      st.threads = t;
+      band_field f(grid, sphere, st);
+      f.set_dirichlet_potentials(values_at(f, sphere_potential));
+      d[t - 1] = f.solve();
+      phi[t - 1] = f.cell_potential();
+      f.nonlinear_sources(g[t - 1]);
+    }
+    INFO((newton ? "Newton" : "Picard") << ": " << d[0].iterations << " iterations, " << d[0].linear_iterations
+                                        << " CG, drop " << d[0].residual_drop << ", max local Mach " << d[0].max_local_mach);
+    CHECK(d[0].converged);
+    CHECK(d[0].max_local_mach > 0.6);
+    for (int t = 1; t < 3; ++t) {
+      // NaN at the interior cells on every side: compare where finite, and the NaN pattern
+      CHECK((phi[t].array().isNaN() == phi[0].array().isNaN()).all());
+      CHECK((phi[t].array().isNaN() || phi[t].array() == phi[0].array()).all());
+      CHECK(g[t] == g[0]);
+      CHECK(d[t].iterations == d[0].iterations);
+      CHECK(d[t].linear_iterations == d[0].linear_iterations);
+      CHECK(d[t].residual_drop == d[0].residual_drop);
+      CHECK(d[t].newton_steps == d[0].newton_steps);
+    }
+  }
+}
+
 TEST_CASE("band field newton: the M 0.5 sphere's field equals Picard's", "[band_field][band_newton][coarse_under_sanitizers]") {
   // The residual Newton drives to zero is the one Picard does (evaluate()'s mass residuals), so
   // both stop at |R| ≤ 1e-8 |R₀| on the same discrete solution: the fields differ by the

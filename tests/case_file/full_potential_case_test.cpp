@@ -143,12 +143,15 @@ TEST_CASE("The band_newton key round-trips and switches the band field to Newton
   const case_spec picard = parsed(c);
   CHECK_FALSE(std::get<slender_body_spec>(picard.aero).flowfield.full_potential_settings().band_newton);
   fp_settings(c)["band_newton"] = true;
+  fp_settings(c)["band_picard_steps"] = 1;
   const case_spec newton = parsed(c);
   CHECK(std::get<slender_body_spec>(newton.aero).flowfield.full_potential_settings().band_newton);
+  CHECK(std::get<slender_body_spec>(newton.aero).flowfield.full_potential_settings().band_picard_steps == 1);
   CHECK(to_json(newton)["aero"]["flowfield"]["full_potential"]["band_newton"] == true);
+  CHECK(to_json(newton)["aero"]["flowfield"]["full_potential"]["band_picard_steps"] == 1);
   CHECK(parse_case(to_json(newton), ".", "again") == newton);
   const case_setup a = build_case(picard), b = build_case(newton);
-  CHECK_THAT(b.aero_description, Contains("band Newton"));
+  CHECK_THAT(b.aero_description, Contains("band Newton after 1 Picard steps"));
   const auto la = store_loads(a), lb = store_loads(b);
   for (std::size_t i = 0; i < la.size(); ++i) {
     INFO("pose " << i << ": CN " << la[i].CN << " vs " << lb[i].CN << ", Cm " << la[i].Cm << " vs " << lb[i].Cm);
@@ -166,6 +169,12 @@ TEST_CASE("Hostile full-potential settings are refused before any work, naming t
     const invalid_input e = error_of(c);
     CHECK(e.field() == fp + "band_newton");
     CHECK_THAT(e.what(), Contains("true or false"));
+  }
+  {
+    json c = fp_case();
+    fp_settings(c)["band_picard_steps"] = 11;
+    const invalid_input e = error_of(c);
+    CHECK(e.field() == fp + "band_picard_steps");
   }
   {
     json c = fp_case();

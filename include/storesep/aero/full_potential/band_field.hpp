@@ -90,8 +90,11 @@
 /// Shock diagnostics: shock_diagnostics.hpp (`shock_diagnostics(const band_field&)`: the unknown
 /// cells as control volumes, field_solver's definition of the shock Mach and the P4 warning).
 ///
-/// Not built: symmetry planes (refused), parallel loops (`threads` is accepted and unused: every
-/// result is the serial one).
+/// Threads: the residual's loops run on `threads` (each face or cell written by one thread, the
+/// residual a gather over each cell's six faces: bit-identical for any count, tested in
+/// band_field_test.cpp "[band_threads]"); the conjugate gradients and the incomplete Cholesky
+/// (the bulk of the time) are serial.
+/// Not built: symmetry planes (refused).
 ///
 /// Measured (tests/aero_full_potential/band_field_test.cpp, Release):
 ///  - M 0, the unit sphere (1280 flat triangles) with the exact Dirichlet band, box ±2R: max
@@ -162,7 +165,9 @@ struct band_field_settings {
   double residual_drop = 1e-8;
   double linear_tolerance = 1e-3;   ///< η of each conjugate-gradient solve (relative)
   int max_linear_iterations = 2000;
-  int threads = 1;                  ///< accepted, unused: the loops are serial
+  /// The residual's face and cell loops (evaluate: every Picard step and Newton residual) on
+  /// this many threads, bit-identical for any count; the conjugate gradients stay serial.
+  int threads = 1;
   /// Refused above this many cell–triangle distance tests (the triangles' padded boxes).
   double classification_budget = 5e8;
   /// Newton–Krylov instead of Picard (default off).

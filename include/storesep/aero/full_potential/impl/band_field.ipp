@@ -3,6 +3,7 @@
 /// Definitions of `band_field.hpp` (the compiled-once form: src/aero_full_potential_band_field.cpp).
 
 #include "storesep/aero/full_potential/band_field.hpp"
+#include "storesep/core/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -272,62 +273,88 @@ STORESEP_DECL void band_field::set_unknown_potentials(const Eigen::VectorXd& cel
 // field_solver::evaluate's face gradient, centred velocity, face density and Holst bias, with
 // every face's far side an unknown or a Dirichlet value (field_solver.hpp, R000 eqs. 13–14).
 STORESEP_DECL void band_field::evaluate() {
+  // Every loop writes only its own entries (faces or cells; the residual gathers each cell's six
+  // faces), so the result is the same bit for bit for any `threads` (core/parallel_for.hpp).
   const int nu = unknown_count();
+  const auto nf = static_cast<std::ptrdiff_t>(faces_.size());
+  const int threads = s_.threads;
+  constexpr std::ptrdiff_t chunk = 4096;
   gradient_.resize(faces_.size());
-  for (std::size_t q = 0; q < faces_.size(); ++q) {
-    const face& f = faces_[q];
-    const double lo = f.lo >= 0 ? phi_[f.lo] : values_[f.value];
-    const double hi = f.hi >= 0 ? phi_[f.hi] : values_[f.value];
-    gradient_[q] = (hi - lo) / f.distance;
-  }
-  velocity_.assign(static_cast<std::size_t>(nu), Eigen::Vector3d::Zero());
-  mach2_.assign(static_cast<std::size_t>(nu), 0.0);
-  for (int a = 0; a < nu; ++a) {
-    Eigen::Vector3d v;
-    for (int d = 0; d < 3; ++d)
-      v[d] = 0.5 * (gradient_[static_cast<std::size_t>(cell_faces_[static_cast<std::size_t>(6 * a + 2 * d)])] +
-                    gradient_[static_cast<std::size_t>(cell_faces_[static_cast<std::size_t>(6 * a + 2 * d + 1)])]);
-    velocity_[static_cast<std::size_t>(a)] = v;
-    mach2_[static_cast<std::size_t>(a)] = gas_.local_mach_squared(v.squaredNorm());
-  }
+  velocity_.resize(static_cast<std::size_t>(nu));
+  mach2_.resize(static_cast<std::size_t>(nu));
   rho_.resize(faces_.size());
+  rho_biased_.resize(faces_.size());
+  residual_.resize(nu);
+  parallel_for(nf, threads, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    for (std::ptrdiff_t i = begin; i < end; ++i) {
+      const auto q = static_cast<std::size_t>(i);
+      const face& f = faces_[q];
+      const double lo = f.lo >= 0 ? phi_[f.lo] : values_[f.value];
+      const double hi = f.hi >= 0 ? phi_[f.hi] : values_[f.value];
+      gradient_[q] = (hi - lo) / f.distance;
+    }
+  }, chunk);
+  parallel_for(nu, threads, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    for (std::ptrdiff_t i = begin; i < end; ++i) {
+      const auto a = static_cast<std::size_t>(i);
+      Eigen::Vector3d v;
+      for (std::size_t d = 0; d < 3; ++d)
+        v[static_cast<Eigen::Index>(d)] = 0.5 * (gradient_[static_cast<std::size_t>(cell_faces_[6 * a + 2 * d])] +
+                                                 gradient_[static_cast<std::size_t>(cell_faces_[6 * a + 2 * d + 1])]);
+      velocity_[a] = v;
+      mach2_[a] = gas_.local_mach_squared(v.squaredNorm());
+    }
+  }, chunk);
   if (!s_.nonlinear) {  // the linear limit: the operator is L_PG
     for (std::size_t q = 0; q < faces_.size(); ++q) rho_[q] = faces_[q].kappa;
     rho_biased_ = rho_;
   } else {
-    for (std::size_t q = 0; q < faces_.size(); ++q) {
-      const face& f = faces_[q];
-      double q2 = gradient_[q] * gradient_[q];
-      for (int t : {(f.dir + 1) % 3, (f.dir + 2) % 3}) {
-        double sum = 0.0;
-        int count = 0;
-        for (int c : {f.lo, f.hi})
-          if (c >= 0) {
-            sum += velocity_[static_cast<std::size_t>(c)][t];
-            ++count;
-          }
-        const double vt = sum / count;
-        q2 += vt * vt;
+    parallel_for(nf, threads, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+      for (std::ptrdiff_t i = begin; i < end; ++i) {
+        const auto q = static_cast<std::size_t>(i);
+        const face& f = faces_[q];
+        double q2 = gradient_[q] * gradient_[q];
+        for (int t : {(f.dir + 1) % 3, (f.dir + 2) % 3}) {
+          double sum = 0.0;
+          int count = 0;
+          for (int c : {f.lo, f.hi})
+            if (c >= 0) {
+              sum += velocity_[static_cast<std::size_t>(c)][t];
+              ++count;
+            }
+          const double vt = sum / count;
+          q2 += vt * vt;
+        }
+        rho_[q] = gas_.density(q2);
       }
-      rho_[q] = gas_.density(q2);
-    }
-    rho_biased_ = rho_;
-    for (std::size_t q = 0; q < faces_.size(); ++q) {
-      const face& f = faces_[q];
-      const bool forward = gradient_[q] >= 0.0;
-      const int up_cell = forward ? f.lo : f.hi, up_face = forward ? f.upstream_lo : f.upstream_hi;
-      if (up_cell < 0 || up_face < 0) continue;
-      const double nu_bias = s_.bias.weight(mach2_[static_cast<std::size_t>(up_cell)]);
-      if (nu_bias > 0.0) rho_biased_[q] = rho_[q] - nu_bias * (rho_[q] - rho_[static_cast<std::size_t>(up_face)]);
-    }
+    }, chunk);
+    parallel_for(nf, threads, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+      for (std::ptrdiff_t i = begin; i < end; ++i) {
+        const auto q = static_cast<std::size_t>(i);
+        const face& f = faces_[q];
+        rho_biased_[q] = rho_[q];
+        const bool forward = gradient_[q] >= 0.0;
+        const int up_cell = forward ? f.lo : f.hi, up_face = forward ? f.upstream_lo : f.upstream_hi;
+        if (up_cell < 0 || up_face < 0) continue;
+        const double nu_bias = s_.bias.weight(mach2_[static_cast<std::size_t>(up_cell)]);
+        if (nu_bias > 0.0) rho_biased_[q] = rho_[q] - nu_bias * (rho_[q] - rho_[static_cast<std::size_t>(up_face)]);
+      }
+    }, chunk);
   }
-  residual_ = Eigen::VectorXd::Zero(nu);
-  for (std::size_t q = 0; q < faces_.size(); ++q) {
-    const face& f = faces_[q];
-    const double flux = rho_biased_[q] * f.area * gradient_[q];
-    if (f.lo >= 0) residual_[f.lo] += flux;
-    if (f.hi >= 0) residual_[f.hi] -= flux;
-  }
+  // Net outflow per unknown: + the flux through its high face, − through its low face, per direction.
+  parallel_for(nu, threads, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    for (std::ptrdiff_t i = begin; i < end; ++i) {
+      const auto a = static_cast<std::size_t>(i);
+      double r = 0.0;
+      for (std::size_t d = 0; d < 3; ++d) {
+        const auto low = static_cast<std::size_t>(cell_faces_[6 * a + 2 * d]),
+                   high = static_cast<std::size_t>(cell_faces_[6 * a + 2 * d + 1]);
+        r -= rho_biased_[low] * faces_[low].area * gradient_[low];
+        r += rho_biased_[high] * faces_[high].area * gradient_[high];
+      }
+      residual_[static_cast<Eigen::Index>(a)] = r;
+    }
+  }, chunk);
 }
 
 STORESEP_DECL void band_field::assemble() {

@@ -79,7 +79,7 @@ enum class full_potential_unconverged { error, warn };
 ///   "full_potential": {"box": {"lower_A": [x, y, z], "upper_A": [x, y, z]},   (absent: below)
 ///                      "margin": 1.0, "spacing": 0.25, "max_cells": 1e6,
 ///                      "bias": {"coefficient": 1, "switching_mach": 0.95}, "nonlinear": true,
-///                      "band_newton": false, "relaxation": 0.6, "max_outer_iterations": 30, "load_tolerance": 1e-4,
+///                      "band_newton": false, "band_picard_steps": 3, "relaxation": 0.6, "max_outer_iterations": 30, "load_tolerance": 1e-4,
 ///                      "unconverged": "error"}
 /// The default box: the bounding box, in the solver frame S (x along the freestream), of the
 /// aircraft's panels and of the store path's box (the grid's `store_path_box` keys), padded by
@@ -94,6 +94,11 @@ struct full_potential_spec {
   /// The band field's solves by Newton–Krylov after 3 Picard steps (band_field.hpp "Newton"),
   /// instead of Picard alone; both converge to the same discrete field.
   bool band_newton = false;
+  /// With band_newton: the Picard steps before the Newton steps of each band solve (0 to 10).
+  /// At M 0.95 on the WL/AD wing with h 0.75 m and below, 3 Picard steps from the freestream
+  /// run away at the upstream box face (local Mach 88 after 3), 1 does not
+  /// (generic_store_release_fp.json's note).
+  int band_picard_steps = 3;
   double relaxation = 0.6;          ///< ω of G ← G + ω (G_nl − G)
   int max_outer_iterations = 30;
   double load_tolerance = 1e-4;     ///< relative change of every aircraft load coefficient
@@ -112,6 +117,7 @@ struct full_potential_spec {
     a.optional_object("bias", bias, "an object {\"coefficient\", \"switching_mach\"}");
     a.flag("nonlinear", nonlinear);
     a.flag("band_newton", band_newton);
+    a.custom("band_picard_steps", band_picard_steps, bounded_count_codec<0, 10>{});
     a.optional("relaxation", relaxation, dimension::dimensionless,
                [](double v) { return std::isfinite(v) && v > 0.0 && v <= 1.0; },
                "an under-relaxation factor omega in (0, 1]");

@@ -117,6 +117,7 @@ STORESEP_DECL full_potential_build make_full_potential_flowfield(const case_spec
   set.band.bias = {fs.bias.coefficient, fs.bias.switching_mach};
   set.band.nonlinear = fs.nonlinear;
   set.band.newton.enabled = fs.band_newton;
+  set.band.newton.picard_iterations = fs.band_picard_steps;
   set.moment_reference_A = box.placement.origin_A;
   set.reference_area = config.effective_reference_area();
   set.reference_length = std::sqrt(set.reference_area);
@@ -152,7 +153,7 @@ STORESEP_DECL full_potential_build make_full_potential_flowfield(const case_spec
       e3(out.last_load_change) + ", tolerance " + e3(fs.load_tolerance) + ", relaxation " +
       detail::fp_fixed(fs.relaxation, 2) + ", bias C " + detail::fp_fixed(fs.bias.coefficient, 2) + " M_c " +
       detail::fp_fixed(fs.bias.switching_mach, 2) + (fs.nonlinear ? "" : ", linear field") +
-      (fs.band_newton ? ", band Newton" : "") + "), max local Mach " +
+      (fs.band_newton ? ", band Newton after " + std::to_string(fs.band_picard_steps) + " Picard steps" : "") + "), max local Mach " +
       detail::fp_fixed(d.max_local_mach, 3) + ", " + std::to_string(d.supersonic_cells) + " supersonic cells";
   if (d.status == fp::field_panel_status::diverged)
     throw invalid_input("aero.flowfield.full_potential", "a coupling that diverged (" + figures + ")",
