@@ -119,7 +119,7 @@ TEST_CASE("volume_source_field: outside the lookup the direct sum of an off-cent
   // centre. Reference: the exact field of the Gaussian (Gauss's theorem). The direct sum is exact
   // for the cell-constant sources in its near cells, errs by O((h/d)⁴) in its point sources and by
   // about (1/4)³ of a distant block's share in the block expansions, so what is left is the cells'
-  // representation of the blob, O(h²) (h/σ = 0.42: measured 1.6e-4 relative at worst).
+  // representation of the blob, O(h²) (h/σ = 0.42: measured 1.5e-4 relative at worst).
   // Asserted: 2e-3 (the previous box-quadrupole expansion erred by 2.7 % at r = 1.8, and fails).
   const double beta = 0.8;
   gaussian_blob blob;
