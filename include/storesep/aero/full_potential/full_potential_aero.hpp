@@ -117,8 +117,15 @@
 /// 0.74 m (4 ms, 1.5 cells) the coupled loop diverged in 11 outer iterations at ω = 0.6; 10 ms
 /// (1.86 m) converges in 2–5. A lower `relaxation` is the user's lever (untried).
 ///
-/// Not built: in the time-accurate mode, the Galilean check (a store translating through still
-/// air gives the fixed store's loads; the brief's test b), the unsteady term on thin store
+/// Galilean check (measured, FAILS; tests/aero_full_potential/galilean_test.cpp "[fp_galilean]"):
+/// the isolated store (the coarse wing 30 m above), pitched 5°, M 0.5, fixed in V∞ against the
+/// frame A with the air at 0.8 V∞ and the store at 0.2 V∞ into it (h 0.5 m, 80 ms): the normal force
+/// and pitching moment miss the fixed store's by 0.99 % (Δt 10 ms) / 1.00 % (20 ms), the quasi-steady
+/// mode (PG at M_A 0.4) by 1.23 %: the unsteady terms recover 19 % of the Mach error (5 % at h 0.25),
+/// and the rest falls with neither Δt, h nor the box's pad. Suspected (not verified): G = 0 in the
+/// band (one to two cell layers at the store, where the M∞² − M_A² correction is largest) and Φ_t = 0
+/// in the cells the store uncovers each step.
+/// Not built: in the time-accurate mode, the unsteady term on thin store
 /// sheets' ΔCp, a shed (time-stepping) wake, BDF2; the field's own symmetry plane (the volume
 /// integral has no mirror, so a half-aircraft mesh is a half aircraft in free air); a box that
 /// moves with the store; warm starts from the previous query in the quasi-steady mode (see the
