@@ -24,6 +24,7 @@
 #include <limits>
 #include <vector>
 
+#include "aero_full_potential/store_path_box.hpp"
 #include "aero_panel/policy_fixtures.hpp"
 #include "storesep/aero/flowfield/aircraft_axes.hpp"
 #include "storesep/aero/full_potential/band_field.hpp"
@@ -243,32 +244,8 @@ flight_condition<double> flight(double mach) {
   f.airspeed = mach * 310.0;
   return f;
 }
-/// The field box (S, stretched) of full_potential_aero_test.cpp: the coarse half wing and pylon
-/// and the store's path (1 m down), padded by 1 m, cells h.
-box_grid_settings field_box(double mach, double h) {
-  const solver_placement p = solver_placement::for_flight(0.0, 0.0, test::carriage_cg_A());
-  const panel::surface_mesh a = panel::mesh_aircraft(test::coarse_wlad(), test::coarse_paneling());
-  const panel::surface_mesh s =
-      panel::mesh_store(aero::generic_store_geometry(), aero::generic_store_cg_station, test::coarse_paneling());
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  auto add = [&](const Eigen::Vector3d& x_A) {
-    const Eigen::Vector3d x_S = p.axes_A.transpose() * (x_A - p.origin_A);
-    lo = lo.cwiseMin(x_S);
-    hi = hi.cwiseMax(x_S);
-  };
-  for (const Eigen::Vector3d& v : a.vertices) add(v);
-  for (const Eigen::Vector3d& v : s.vertices) {
-    add(v + test::carriage_cg_A());
-    add(v + test::carriage_cg_A() + Eigen::Vector3d(0, 0, 1.0));
-  }
-  const double beta = std::sqrt(1.0 - mach * mach);
-  box_grid_settings g;
-  g.spacing = h;
-  g.stretch_mach = mach;
-  g.lower = Eigen::Vector3d((lo.x() - 1.0) / beta, lo.y() - 1.0, lo.z() - 1.0);
-  g.upper = Eigen::Vector3d((hi.x() + 1.0) / beta, hi.y() + 1.0, hi.z() + 1.0);
-  return g;
-}
+/// The field box: store_path_box.hpp.
+box_grid_settings field_box(double mach, double h) { return test::store_path_box(mach, h); }
 }  // namespace
 
 TEST_CASE("fp_unsteady: the coupled store model's steady limit at carriage, and a dropping store",

@@ -145,7 +145,7 @@ TEST_CASE("volume_source_field: outside the lookup the direct sum of an off-cent
 }
 
 TEST_CASE("volume_source_field: continuous where the lookup hands over to the direct sum, and across the box face",
-          "[aero_full_potential][volume_field]") {
+          "[aero_full_potential][volume_field][coarse_under_sanitizers]") {
   // The blob close to the +x face (its core 1.7 σ from it: the worst case, sources reaching the
   // face, as a shock or the pylon's layer can), a 7 × 7 lattice of points on each of the six
   // switch surfaces (the outer cells' centres) and on the box faces, ±1e-6 either side. Reference
@@ -208,7 +208,9 @@ TEST_CASE("volume_source_field: continuous where the lookup hands over to the di
                                                                                       << lookup_error / peak << ", direct sum's "
                                                                                       << direct_error / peak);
   CHECK(switch_jump <= 1.1 * (lookup_error + direct_error) + 1e-3 * peak);
-  CHECK(direct_error / peak < 1e-2);
+  // Sanitizers: 20 cells, σ/h 1.5, where the cells' piecewise-constant representation of the blob
+  // errs by 5.8 % of the peak (Release, 32 cells, σ/h 2.4: 0.63 %).
+  CHECK(direct_error / peak < full_or_coarse(1e-2, 8e-2));
   CHECK(face_jump / peak < 1e-4);
 }
 

@@ -5,6 +5,7 @@
 //  - the case loads, writes back to the same spec, builds and says what the carriage solve did;
 //  - the wiring: the linear limit ("nonlinear": false) gives aero model "panel"'s coefficients
 //    with the same paneling at carriage and at a moved pose (the same solve: to 1e-10);
+//  - the band's Newton keys reach the model;
 //  - hostile inputs are refused before any work, naming the key;
 //  - a short run with the held aero step ends normally.
 
@@ -145,6 +146,22 @@ TEST_CASE("Aero model \"full_potential\" in the linear limit gives aero model \"
     CHECK(a.Cn == Approx(b.Cn).epsilon(1e-10).margin(1e-12));
     CHECK(std::abs(b.CN) > 1e-3);
   }
+}
+
+TEST_CASE("Aero model \"full_potential\" passes the band's Newton keys to the model",
+          "[case_file][case_fp_aero][coarse_under_sanitizers]") {
+  // The keys of the flowfield's full_potential block (band_newton, band_picard_steps) reach the
+  // store-load model's band settings as they reach the flowfield's (they were once read and
+  // dropped here: a key that is accepted and ignored is a quiet error).
+  json c = fp_aero_case();
+  c["aero"]["full_potential"]["band_newton"] = true;
+  c["aero"]["full_potential"]["band_picard_steps"] = 2;
+  const case_spec spec = parsed(c);
+  const auto m = make_full_potential_aero(spec, build_flight(spec.flight));
+  CHECK(m->options().field.band.newton.enabled);
+  CHECK(m->options().field.band.newton.picard_iterations == 2);
+  const auto plain = make_full_potential_aero(parsed(fp_aero_case()), build_flight(spec.flight));
+  CHECK_FALSE(plain->options().field.band.newton.enabled);
 }
 
 TEST_CASE("Hostile \"full_potential\" aero settings are refused before any work, naming the key",

@@ -259,6 +259,8 @@ STORESEP_DECL std::shared_ptr<const aero::full_potential::full_potential_aero> m
   o.field.max_outer_iterations = fs.max_outer_iterations;
   o.field.band.bias = {fs.bias.coefficient, fs.bias.switching_mach};
   o.field.band.nonlinear = fs.nonlinear;
+  o.field.band.newton.enabled = fs.band_newton;
+  o.field.band.newton.picard_iterations = fs.band_picard_steps;
   o.field.threads = resolve_thread_count(s.solver.threads);
   o.unconverged = fs.unconverged == full_potential_unconverged::warn ? fp::unconverged_policy::warn
                                                                       : fp::unconverged_policy::error;
