@@ -43,60 +43,10 @@ using nlohmann::json;
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
 
-/// full_potential_aero_case_test.cpp's coarse wing, pylon and generic store at M 0.6 (SI), aero
-/// model "full_potential" with few panels and 0.5 m cells. The store at carriage: CG at
-/// (-5.1562, 3.302, 0.6096) m in A, nose 1.41732 m ahead, 3.0226 m long, zero attitude.
+/// case_fixtures.hpp's coarse full_potential case, named for this file.
 json fp_case() {
-  const double d = 1.6667 * units::foot, r = 0.5 * d;
-  json c = json::parse(R"({
-    "schema": "storesep-case/1",
-    "name": "hostile_fp",
-    "units": "SI",
-    "store": {
-      "mass": 907.185, "cg_from_nose": 1.41732,
-      "inertia": {"Ixx": 27.116, "Iyy": 488.09, "Izz": 488.09},
-      "reference": {"area": {"value": 2.18166, "unit": "ft^2"}, "length": {"value": 1.6667, "unit": "ft"}}
-    },
-    "flight": {"density": 0.53043, "airspeed": 200.0, "mach": 0.6, "angle_of_attack": 2},
-    "ejector": {"model": "pistons", "pistons": [
-      {"name": "forward piston", "station": 1.2375, "height_above_axis": 0.254, "force": 10675.7, "stroke": 0.1},
-      {"name": "aft piston", "station": 1.7465, "height_above_axis": 0.254, "force": 42702.9, "stroke": 0.1}]},
-    "aero": {"model": "full_potential", "CA": 0.3,
-             "paneling": {"body": {"axial": 12, "circumferential": 8}, "surface": {"chordwise": 4},
-                          "fins": {"chordwise": 2, "spanwise": 1}},
-             "drop_distance": 0.5, "lateral_half_width": 0.2, "aft_drift": 0.2,
-             "full_potential": {"spacing": 0.5, "margin": 0.5}},
-    "aircraft": {
-      "surfaces": [
-        {"name": "wing", "kind": "wing", "mirrored": true, "chordwise_panels": 4, "spanwise_panels": 8,
-         "spanwise_spacing": "half_cosine_tip",
-         "sections": [
-           {"leading_edge_A": [0, 0, 0], "chord": 7.62, "airfoil": {"name": "NACA 64A010"}},
-           {"leading_edge_A": [-3.302, 3.302, 0], "chord": 4.318, "airfoil": {"name": "NACA 64A010"}},
-           {"leading_edge_A": [-6.604, 6.604, 0], "chord": 1.016, "airfoil": {"name": "NACA 64A010"}}]},
-        {"name": "pylon", "kind": "pylon", "mirrored": true, "chordwise_panels": 3, "spanwise_panels": 2,
-         "sections": [
-           {"leading_edge_A": [-4.1402, 3.302, 0], "chord": 2.032,
-            "airfoil": {"thickness": "ogive_flat_ogive", "thickness_ratio": 0.1}},
-           {"leading_edge_A": [-4.1402, 3.302, 0.3556], "chord": 2.032,
-            "airfoil": {"thickness": "ogive_flat_ogive", "thickness_ratio": 0.1}}]}]
-    },
-    "integrator": "classic_rk4",
-    "step_controller": {"model": "fixed", "dt": 5e-4},
-    "termination": {"end_time": 0.02}
-  })");
-  c["store"]["geometry"] = {
-      {"body", json::array({{{"shape", "tangent_ogive_nose"}, {"length", 0.762}, {"radius", r}},
-                            {{"shape", "cylinder"}, {"length", 1.524}},
-                            {{"shape", "tangent_ogive_boattail"}, {"length", 0.7366}, {"radius", 0.1524}}})},
-      {"fins", json::array({{{"count", 4},
-                             {"orientation", "x"},
-                             {"root_chord", 0.38},
-                             {"tip_chord", 0.10},
-                             {"semispan", 0.28},
-                             {"leading_edge_sweep", 45},
-                             {"root_leading_edge_station", 0.762 + 1.524 + 0.7366 - 0.38}}})}};
-  c["carriage"] = {{"cg_A", {-4.1402 - 1.016, 3.302, 0.3556 + r}}};
+  json c = test::coarse_fp_aero_case();
+  c["name"] = "hostile_fp";
   return c;
 }
 
